@@ -1,0 +1,157 @@
+"""The ``r2op`` command line: parse arguments, call the API, render, map to exit codes.
+
+Exit codes are decided here and only here (:class:`ExitCode`).
+"""
+
+from __future__ import annotations
+
+import enum
+import json
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Annotated, NoReturn
+
+import typer
+from rich.console import Console
+
+from r2op.errors import R2opError
+
+
+class ExitCode(enum.IntEnum):
+    """Process exit codes of every r2op command."""
+
+    OK = 0
+    INVALID = 1  # the input has errors (or warnings with --strict)
+    USAGE = 2  # bad arguments, unknown robot, unreadable file
+    PLANNING_FAILED = 3
+    EXECUTION_FAULT = 4
+
+
+app = typer.Typer(
+    name="r2op",
+    help="Specify, validate, compile, plan and run constrained operations for Robonaut 2.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+robot_app = typer.Typer(
+    help="Inspect robot models and generate their collision data.", no_args_is_help=True
+)
+app.add_typer(robot_app, name="robot")
+
+console = Console(highlight=False)
+errors = Console(stderr=True, highlight=False)
+
+
+def _exit(code: ExitCode) -> NoReturn:
+    raise typer.Exit(int(code))
+
+
+@contextmanager
+def _user_errors() -> Iterator[None]:
+    """Turn r2op's runtime errors into a one-line message and the usage exit code."""
+    try:
+        yield
+    except R2opError as error:
+        errors.print(f"[bold red]error:[/] {error}")
+        _exit(ExitCode.USAGE)
+
+
+RobotArg = Annotated[str, typer.Argument(help="Robot name (a folder under robots/) or path.")]
+
+
+@robot_app.command("show")
+def robot_show(robot: RobotArg) -> None:
+    """Show a robot: link tree, groups, end effectors, poses, limits and counts."""
+    from r2op.robot.folder import RobotFolder
+    from r2op.robot.render import render_robot
+
+    with _user_errors():
+        folder = RobotFolder.read(robot)
+    console.print(render_robot(folder))
+
+
+class FramesFormat(enum.StrEnum):
+    """Output formats of ``r2op robot frames``."""
+
+    table = "table"
+    json = "json"
+
+
+@robot_app.command("frames")
+def robot_frames(
+    robot: RobotArg,
+    pose: Annotated[
+        str | None, typer.Option(help="Named pose at which to give world positions.")
+    ] = None,
+    output: Annotated[FramesFormat, typer.Option("--format", help="Output format.")] = (
+        FramesFormat.table
+    ),
+) -> None:
+    """List every frame with its parent, the joint that places it and its depth."""
+    from r2op.robot.folder import RobotFolder
+    from r2op.robot.render import frame_rows, render_frames
+
+    with _user_errors():
+        folder = RobotFolder.read(robot)
+        positions = _frame_positions(robot, pose) if pose is not None else None
+    rows = frame_rows(folder, positions)
+    if output is FramesFormat.json:
+        console.print_json(json.dumps(rows))
+    else:
+        console.print(render_frames(rows, pose))
+
+
+def _frame_positions(robot: str, pose: str) -> dict[str, tuple[float, float, float]]:
+    from r2op.robot.kinematics import Kinematics
+    from r2op.robot.model import Robot
+
+    model = Robot.load(robot)
+    kin = Kinematics(model)
+    kin.update(model.configuration(pose=pose))
+    return {
+        name: tuple(float(v) for v in kin.pose(name)[:3, 3])  # type: ignore[misc]
+        for name in model.frame_names
+    }
+
+
+@robot_app.command("gen-acm")
+def robot_gen_acm(
+    robot: RobotArg,
+    samples: Annotated[int, typer.Option(min=100, help="Random configurations to sample.")] = (
+        100_000
+    ),
+    seed: Annotated[int, typer.Option(help="Seed of the sampler.")] = 0,
+) -> None:
+    """Generate the disabled collision pairs and write them into robot.yaml.
+
+    Pairs are disabled when adjacent, never in collision over SAMPLES random configurations,
+    or always in collision; entries marked 'user' are kept.
+    """
+    from rich.progress import Progress
+
+    from r2op.robot.disabled_pairs import generate_disabled_pairs, write_disabled_pairs
+    from r2op.robot.model import Robot
+
+    with _user_errors():
+        model = Robot.load(robot)
+    with Progress(console=errors, transient=True) as progress:
+        task = progress.add_task("sampling", total=samples)
+        advance: Callable[[int], None] = lambda n: progress.update(task, completed=n)  # noqa: E731
+        pairs = generate_disabled_pairs(model, samples, seed=seed, progress=advance)
+    path = model.folder.path / "robot.yaml"
+    write_disabled_pairs(path, pairs, samples=samples, seed=seed)
+    counts: dict[str, int] = {}
+    for pair in pairs:
+        counts[pair.reason] = counts.get(pair.reason, 0) + 1
+    summary = ", ".join(f"{n} {reason}" for reason, n in sorted(counts.items()))
+    console.print(f"wrote {len(pairs)} disabled pairs ({summary}) to {path}")
+
+
+def main() -> None:
+    """Entry point of the ``r2op`` console script."""
+    app()
+
+
+if __name__ == "__main__":
+    main()

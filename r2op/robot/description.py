@@ -1,0 +1,165 @@
+"""The robot folder's ``robot.yaml``: what a URDF cannot say.
+
+A robot folder holds a URDF (kinematics and mass properties) and ``robot.yaml``: planning
+groups, end effectors and their tip frames, named poses, trajectory limits, r2op's own
+collision geometry (capsules and spheres per link) and the disabled collision pairs found
+by ``r2op robot gen-acm``. Lengths are in metres, angles in radians.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+Vector3 = tuple[float, float, float]
+PositiveLength = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class CapsuleGeometry(_Model):
+    """A capsule: all points within ``radius`` of the segment from ``a`` to ``b``.
+
+    ``a`` and ``b`` are in the link frame [m].
+    """
+
+    a: Vector3
+    b: Vector3
+    radius: PositiveLength
+
+
+class SphereGeometry(_Model):
+    """A sphere of ``radius`` about ``center`` (link frame) [m]."""
+
+    center: Vector3
+    radius: PositiveLength
+
+
+class CollisionShape(_Model):
+    """One collision primitive of a link: exactly one of ``capsule`` or ``sphere``."""
+
+    capsule: CapsuleGeometry | None = None
+    sphere: SphereGeometry | None = None
+
+    @model_validator(mode="after")
+    def _exactly_one(self) -> CollisionShape:
+        if (self.capsule is None) == (self.sphere is None):
+            raise ValueError("give exactly one of capsule or sphere")
+        return self
+
+
+class Group(_Model):
+    """A planning group: its joints, given directly, as a chain, or as a union of groups.
+
+    Attributes:
+        joints: joint names.
+        chain: ``[base_link, tip_link]``: every moving joint on the path between them.
+        groups: names of other groups whose joints this one joins (in order).
+        floating_base: the free-flyer base moves with this group.
+    """
+
+    joints: tuple[str, ...] = ()
+    chain: tuple[str, str] | None = None
+    groups: tuple[str, ...] = ()
+    floating_base: bool = False
+
+
+class EndEffector(_Model):
+    """An end effector: the tip frame operators constrain, and the links that touch things.
+
+    Attributes:
+        tip: the frame goals are usually given for (e.g. ``r2/left_palm``).
+        group: the planning group that moves it.
+        links: link-name patterns of the effector itself (fingers, jaws), for the ACM.
+        gripper: true for a leg gripper that can hold a handrail (and so root the robot).
+    """
+
+    tip: str
+    group: str
+    links: tuple[str, ...] = ()
+    gripper: bool = False
+
+
+class Limits(_Model):
+    """Trajectory-generation limits per joint, keyed by joint-name glob patterns.
+
+    The first pattern (in file order) that matches a joint gives its limit. Every joint must
+    be matched.
+
+    Attributes:
+        velocity: [rad/s] per pattern.
+        acceleration: [rad/s²] per pattern.
+    """
+
+    velocity: dict[str, PositiveLength]
+    acceleration: dict[str, PositiveLength]
+
+
+DisabledReason = Literal["adjacent", "never", "always", "user"]
+
+
+class DisabledPair(_Model):
+    """A pair of links never checked against each other, and why."""
+
+    a: str
+    b: str
+    reason: DisabledReason
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_list(cls, value: object) -> object:
+        if isinstance(value, list | tuple) and len(value) == 3:
+            return {"a": value[0], "b": value[1], "reason": value[2]}
+        return value
+
+
+class RobotDescription(_Model):
+    """The contents of a robot folder's ``robot.yaml``.
+
+    Attributes:
+        name: robot name, as operations refer to it.
+        urdf: the URDF file, relative to the robot folder.
+        base: the link carrying the free-flyer joint (the URDF root).
+        groups: planning groups by name.
+        end_effectors: end effectors by name.
+        poses: named poses: a value [rad] for every moving joint.
+        limits: trajectory-generation limits.
+        collision: collision primitives per link (link frame).
+        collision_margin: padding added to every primitive radius [m].
+        disabled_collisions: link pairs never checked (adjacent, never or always in contact).
+    """
+
+    name: str
+    urdf: str
+    base: str
+    groups: dict[str, Group]
+    end_effectors: dict[str, EndEffector] = {}
+    poses: dict[str, dict[str, float]] = {}
+    limits: Limits
+    collision: dict[str, tuple[CollisionShape, ...]] = {}
+    collision_margin: Annotated[float, Field(ge=0.0, allow_inf_nan=False)] = 0.0
+    disabled_collisions: tuple[DisabledPair, ...] = ()
+
+    @field_validator("poses")
+    @classmethod
+    def _finite_poses(cls, poses: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
+        for pose, joints in poses.items():
+            for joint, value in joints.items():
+                if not math.isfinite(value):
+                    raise ValueError(f"pose {pose}: {joint} must be finite, got {value}")
+        return poses
+
+
+def read_description(path: Path) -> RobotDescription:
+    """Parse ``robot.yaml`` at ``path`` (raises pydantic's ValidationError or OSError)."""
+    import yaml
+
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    with path.open(encoding="utf-8") as stream:
+        data = yaml.load(stream, Loader=loader)
+    return RobotDescription.model_validate(data)
