@@ -1,0 +1,1 @@
+"""Checks of operations: diagnostics and rules."""

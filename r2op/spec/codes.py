@@ -1,0 +1,54 @@
+"""The diagnostic codes of the language layer, with one line of meaning each.
+
+``Y`` codes come from reading YAML (:mod:`r2op.spec.source`), ``S`` codes from checking the
+data against the models (:mod:`r2op.spec.validation`), ``F`` codes from finding files
+(:mod:`r2op.spec.load`). Codes are stable: never reuse one for a different meaning.
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+__all__ = ["CODES"]
+
+YAML_SYNTAX: Final = "Y001"
+DUPLICATE_KEY: Final = "Y002"
+UNSUPPORTED_TAG: Final = "Y003"
+TOO_LARGE: Final = "Y004"
+TOO_DEEP: Final = "Y005"
+EMPTY_DOCUMENT: Final = "Y006"
+NOT_TEXT: Final = "Y007"
+NOT_A_MAPPING: Final = "Y008"
+MULTIPLE_DOCUMENTS: Final = "Y009"
+COMPLEX_KEY: Final = "Y010"
+
+WRONG_TYPE: Final = "S001"
+UNKNOWN_KEY: Final = "S002"
+MISSING_KEY: Final = "S003"
+INVALID_VALUE: Final = "S004"
+UNKNOWN_FORM: Final = "S005"
+DUPLICATE_OBJECT: Final = "S006"
+
+FILE_NOT_FOUND: Final = "F001"
+OUTSIDE_FOLDER: Final = "F002"
+
+CODES: Final[dict[str, str]] = {
+    YAML_SYNTAX: "YAML syntax error, or an alias to an undefined anchor",
+    DUPLICATE_KEY: "the same key appears twice in one mapping",
+    UNSUPPORTED_TAG: "an explicit YAML tag other than the plain data tags (e.g. !!python/object)",
+    TOO_LARGE: "the document expands (through aliases) to too many nodes, or an alias is recursive",
+    TOO_DEEP: "the document nests deeper than the limit",
+    EMPTY_DOCUMENT: "the file holds no YAML document, or only null",
+    NOT_TEXT: "the file is not UTF-8 text (binary, or another encoding)",
+    NOT_A_MAPPING: "the top level of the document is not a mapping",
+    MULTIPLE_DOCUMENTS: "more than one YAML document in one file",
+    COMPLEX_KEY: "a mapping key that is itself a mapping or a sequence",
+    WRONG_TYPE: "a value of the wrong type or shape (a string for a number, 2 numbers for 3)",
+    UNKNOWN_KEY: "a key the language does not define at that place",
+    MISSING_KEY: "a required key is missing",
+    INVALID_VALUE: "a value of the right type outside its allowed range (negative, NaN, ...)",
+    UNKNOWN_FORM: "a mapping that matches none of the forms allowed at that place",
+    DUPLICATE_OBJECT: "an object defined both in the scene and under `objects:`",
+    FILE_NOT_FOUND: "a referenced file does not exist or cannot be read",
+    OUTSIDE_FOLDER: "a referenced file lies outside the operation's folder",
+}

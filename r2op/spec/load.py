@@ -1,0 +1,247 @@
+"""Loading an operation file, and its scene file, into models and located diagnostics.
+
+This is the language layer's one entry point: text → located YAML (:mod:`r2op.spec.source`)
+→ models (:mod:`r2op.spec.models`) with every problem a Diagnostic, never an exception. A
+``scene:`` given as a path is read relative to the operation file, and its diagnostics point
+into the scene file. Files outside the operation's folder are refused unless allowed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from r2op.check.diagnostics import Diagnostic, Severity, Span, has_errors
+from r2op.spec import codes
+from r2op.spec.models import Operation, Scene, SceneObject
+from r2op.spec.source import (
+    Limits,
+    LocatedMapping,
+    LocatedScalar,
+    ParseResult,
+    PathElement,
+    SourceTree,
+    parse_yaml,
+    read_yaml,
+)
+from r2op.spec.validation import validate_tree
+
+__all__ = ["LoadResult", "load_operation", "load_operation_text"]
+
+_DEGREE_KEYS = {"rpy": "rpy_deg", "tolerance": "tolerance_deg", "joints": "joints_deg"}
+
+
+@dataclass(frozen=True)
+class LoadResult:
+    """An operation as loaded: the model (only when there is no error) and what was found.
+
+    Attributes:
+        operation: The validated operation, or None when any error was found.
+        diagnostics: All problems found, sorted by file, line, column and code.
+        source: The operation file's located tree (None when it could not be parsed).
+        scene: The scene (from its file, or inline), when valid.
+        scene_source: The scene file's located tree, when the scene is a file.
+    """
+
+    operation: Operation | None
+    diagnostics: list[Diagnostic]
+    source: SourceTree | None = None
+    scene: Scene | None = None
+    scene_source: SourceTree | None = field(default=None)
+
+    @property
+    def ok(self) -> bool:
+        """Whether no error was found (warnings allowed)."""
+        return not has_errors(self.diagnostics)
+
+    def objects(self) -> dict[str, SceneObject]:
+        """All objects: the scene's, then those under the operation's ``objects:``."""
+        merged = dict(self.scene.objects) if self.scene is not None else {}
+        if self.operation is not None:
+            merged.update(self.operation.objects)
+        return merged
+
+    def span_of(self, path: tuple[PathElement, ...], *, key: bool = False) -> Span | None:
+        """The source span of a place in the model, or of its nearest ancestor.
+
+        Paths are model paths such as ``("subtasks", 3, "goal", 0, "position", "box")``.
+        ``("scene", ...)`` continues into the scene file when the scene is a file; a field
+        converted from degrees (``rpy``, ``tolerance``, ``joints``) finds its ``*_deg`` key.
+
+        Args:
+            path: Keys and indices from the top of the operation.
+            key: Point at the mapping key of the last element instead of its value.
+        """
+        tree = self.source
+        if path[:1] == ("scene",) and self.scene_source is not None:
+            tree, path = self.scene_source, path[1:]
+        if tree is None:
+            return None
+        return tree.span_at(_with_degree_keys(tree, path), key=key)
+
+    def object_span(self, name: str) -> Span | None:
+        """Where an object is defined: under the operation's ``objects:`` or in the scene."""
+        if self.source is not None and self.source.node_at(("objects", name)) is not None:
+            return self.source.span_at(("objects", name), key=True)
+        if self.scene_source is not None and self.scene_source.node_at(("objects", name)):
+            return self.scene_source.span_at(("objects", name), key=True)
+        if self.source is not None and self.source.node_at(("scene", "objects", name)):
+            return self.source.span_at(("scene", "objects", name), key=True)
+        return None
+
+
+def _with_degree_keys(tree: SourceTree, path: tuple[PathElement, ...]) -> tuple[PathElement, ...]:
+    """Replaces ``rpy`` by ``rpy_deg`` (and alike) where only the latter is in the source."""
+    result: list[PathElement] = []
+    for element in path:
+        candidate = (*result, element)
+        if tree.node_at(candidate) is None and isinstance(element, str):
+            alias = _DEGREE_KEYS.get(element)
+            if alias is not None and tree.node_at((*result, alias)) is not None:
+                element = alias
+        result.append(element)
+    return tuple(result)
+
+
+def load_operation(
+    path: Path, *, allow_outside: bool = False, limits: Limits | None = None
+) -> LoadResult:
+    """Loads and validates an operation file, and its scene file if it names one.
+
+    Args:
+        path: The operation file; spans name it as given.
+        allow_outside: Allow a scene file outside the operation's folder.
+        limits: Bounds on size and nesting of each file; the defaults when None.
+
+    Returns:
+        The result; problems are diagnostics, never exceptions.
+    """
+    parsed = read_yaml(path, limits=limits)
+    return _load(parsed, path.parent, allow_outside=allow_outside, limits=limits)
+
+
+def load_operation_text(
+    text: str | bytes,
+    filename: str = "<operation>",
+    *,
+    base_dir: Path | None = None,
+    allow_outside: bool = False,
+    limits: Limits | None = None,
+) -> LoadResult:
+    """Loads and validates an operation given as text.
+
+    Args:
+        text: The operation's YAML.
+        filename: The name spans carry.
+        base_dir: The folder a scene path is relative to; the folder of ``filename`` when None.
+        allow_outside: Allow a scene file outside ``base_dir``.
+        limits: Bounds on size and nesting; the defaults when None.
+    """
+    parsed = parse_yaml(text, filename, limits=limits)
+    folder = base_dir if base_dir is not None else Path(filename).parent
+    return _load(parsed, folder, allow_outside=allow_outside, limits=limits)
+
+
+def _load(
+    parsed: ParseResult, folder: Path, *, allow_outside: bool, limits: Limits | None
+) -> LoadResult:
+    diagnostics = list(parsed.diagnostics)
+    tree = parsed.tree
+    if tree is None:
+        return LoadResult(None, sorted(diagnostics))
+    operation, found = validate_tree(Operation, tree)
+    diagnostics += found
+    scene: Scene | None = None
+    scene_source: SourceTree | None = None
+    scene_node = tree.node_at(("scene",))
+    if isinstance(scene_node, LocatedScalar) and isinstance(scene_node.value, str):
+        scene_node = scene_node if scene_node.value.strip() else None  # the model reports it
+    if isinstance(scene_node, LocatedScalar) and isinstance(scene_node.value, str):
+        scene_source, scene, found = _load_scene_file(
+            scene_node, folder, allow_outside=allow_outside, limits=limits
+        )
+        diagnostics += found
+        if scene_source is not None:
+            diagnostics += _duplicate_objects(tree, scene_source)
+    elif operation is not None and isinstance(operation.scene, Scene):
+        scene = operation.scene
+        diagnostics += _duplicate_objects(tree, tree, ("scene", "objects"))
+    ok = not has_errors(diagnostics)
+    return LoadResult(
+        operation if ok else None, sorted(diagnostics), tree, scene if ok else None, scene_source
+    )
+
+
+def _load_scene_file(
+    node: LocatedScalar, folder: Path, *, allow_outside: bool, limits: Limits | None
+) -> tuple[SourceTree | None, Scene | None, list[Diagnostic]]:
+    name = str(node.value)
+
+    def refuse(code: str, message: str, hint: str | None) -> list[Diagnostic]:
+        return [Diagnostic(code, Severity.ERROR, message, node.span, hint)]
+
+    try:
+        relative = Path(name)
+        target = relative if relative.is_absolute() else folder / relative
+        inside = target.resolve().is_relative_to(folder.resolve())
+        exists = target.is_file()
+    except (OSError, ValueError, RuntimeError) as exc:
+        return (
+            None,
+            None,
+            refuse(codes.FILE_NOT_FOUND, f"cannot use scene path `{name}`: {exc}", None),
+        )
+    if not allow_outside and (relative.is_absolute() or not inside):
+        return (
+            None,
+            None,
+            refuse(
+                codes.OUTSIDE_FOLDER,
+                f"scene file `{name}` is outside the operation's folder",
+                "keep scene files beside the operation (e.g. `scenes/...`), or allow files outside "
+                "its folder explicitly",
+            ),
+        )
+    if not exists:
+        return (
+            None,
+            None,
+            refuse(
+                codes.FILE_NOT_FOUND,
+                f"scene file `{name}` does not exist",
+                f"looked for `{target}`",
+            ),
+        )
+    parsed = read_yaml(target, file=str(target), limits=limits)
+    diagnostics = [
+        d if d.span is not None else Diagnostic(d.code, d.severity, d.message, node.span, d.hint)
+        for d in parsed.diagnostics
+    ]
+    if parsed.tree is None:
+        return None, None, diagnostics
+    scene, found = validate_tree(Scene, parsed.tree)
+    return parsed.tree, scene, diagnostics + found
+
+
+def _duplicate_objects(
+    operation: SourceTree, scene: SourceTree, scene_path: tuple[PathElement, ...] = ("objects",)
+) -> list[Diagnostic]:
+    """An object under the operation's ``objects:`` that the scene defines too is an error."""
+    ours = operation.node_at(("objects",))
+    theirs = scene.node_at(scene_path)
+    if not isinstance(ours, LocatedMapping) or not isinstance(theirs, LocatedMapping):
+        return []
+    found = []
+    for entry in ours.entries:
+        other = theirs.get(entry.key.value)
+        if other is not None:
+            found.append(
+                Diagnostic(
+                    codes.DUPLICATE_OBJECT,
+                    Severity.ERROR,
+                    f"object `{entry.key.value}` is also defined in the scene",
+                    entry.key.span,
+                    f"the scene defines it at {other.key.span}; rename one of them",
+                )
+            )
+    return found
