@@ -1,0 +1,64 @@
+"""Execution: trajectories, backends (the ARGOS simulator) and MCAP run logs.
+
+- :mod:`r2op.run.trajectory`: :class:`Trajectory`, what the planner hands to a backend;
+- :mod:`r2op.run.backend`: the :class:`Backend` protocol and :class:`SimulatedR2`;
+- :mod:`r2op.run.log`: :class:`RunLogWriter`, :func:`read_log`, :func:`render_summary`.
+
+Names are imported lazily so that reading a log does not load pinocchio.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from r2op.run.backend import (
+        Backend,
+        ExecutionFault,
+        ExecutionResult,
+        Fault,
+        MeasuredState,
+        SimObject,
+        SimulatedR2,
+        SimulationOptions,
+    )
+    from r2op.run.log import RunLog, RunLogWriter, read_log, render_summary
+    from r2op.run.trajectory import Trajectory
+
+_MODULES = {
+    "Backend": "backend",
+    "ExecutionFault": "backend",
+    "ExecutionResult": "backend",
+    "Fault": "backend",
+    "MeasuredState": "backend",
+    "SimObject": "backend",
+    "SimulatedR2": "backend",
+    "SimulationOptions": "backend",
+    "RunLog": "log",
+    "RunLogWriter": "log",
+    "read_log": "log",
+    "render_summary": "log",
+    "Trajectory": "trajectory",
+}
+__all__ = [
+    "Backend",
+    "ExecutionFault",
+    "ExecutionResult",
+    "Fault",
+    "MeasuredState",
+    "RunLog",
+    "RunLogWriter",
+    "SimObject",
+    "SimulatedR2",
+    "SimulationOptions",
+    "Trajectory",
+    "read_log",
+    "render_summary",
+]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _MODULES:
+        return getattr(importlib.import_module(f"r2op.run.{_MODULES[name]}"), name)
+    raise AttributeError(f"module 'r2op.run' has no attribute {name!r}")

@@ -1,0 +1,948 @@
+"""Backends execute trajectories: the :class:`Backend` protocol and :class:`SimulatedR2`.
+
+A runner talks only to :class:`Backend`, so a real robot interface can replace the simulator.
+Everything a backend reports is data: :class:`MeasuredState`, :class:`ExecutionResult`,
+:class:`GripperResult`, :class:`Fault` and :class:`BackendEvent`. The only exception raised
+for a fault is :class:`ExecutionFault`, by :meth:`ExecutionResult.raise_for_fault` and
+:meth:`GripperResult.raise_for_fault`.
+
+Frames: poses are 4 × 4 homogeneous transforms in the world frame unless named otherwise; the
+world's vertical is +z (gravity along −z).
+
+The simulator (:class:`SimulatedR2`) is kinematic. Per control tick of ``dt = 1 / rate``:
+
+1. Joints follow the linearly interpolated command through a first-order lag,
+   ``q ← q + (1 − e^(−dt/τ)) (q_cmd − q)``.
+2. The *nominal* base follows from the joints and the stance gripper (the first link holding a
+   handrail): ``T_world_base = T_world_stance · T_base_stance(q)⁻¹``. With no handrail held the
+   base follows the planned base through the same lag (ARGOS carries the robot).
+3. ARGOS drift. The gimbal point ``g`` is fixed in the gimbal frame (``r2/waist_center``) where
+   the centre of mass was when the simulator was built (ARGOS balanced). A horizontal offset
+   ``d`` of the centre of mass ``c`` from ``g`` (``d = P_xy (c − g)``) loads the gimbal with the
+   torque ``m g ẑ × d``; its rotational stiffness ``k`` turns it into the tilt
+   ``θ* = clip((m g / k) ẑ × d + n, θ_max)`` with seeded noise ``n ~ N(0, σ²)`` per axis drawn
+   once per execution. The drift ``θ`` approaches ``θ*`` with time constant ``τ_argos`` and is
+   applied as a rotation of the base about the stance gripper (about ``g`` with no handrail
+   held), so the stance foot stays put. With two or more handrails held the applied drift is
+   scaled by ``double_support_drift_scale``.
+4. Leg compliance. With exactly one handrail held the stance leg sags along gravity by
+   ``δ* = clip(c_leg |P_xy (c − p_stance)| + n_leg, 0, δ_max)`` (seeded ``n_leg`` per
+   execution), approached with ``τ_argos``; otherwise the deflection stays as it is. The
+   sag translates the whole robot (the leg bends outside its joints), so the stance gripper's
+   kinematic pose sits up to ``δ_max`` off its handrail: fixed-link tolerances must allow it.
+5. Safety: the roll and pitch of the gimbal frame relative to its orientation at start-up (the
+   level reference; yaw is free) must stay within ``safety_band``: a tilt that grows outside
+   it is a ``safety`` fault that stops the motion and latches until
+   :meth:`SimulatedR2.reset_fault` (motions back towards level are then allowed).
+
+Drift and deflection are re-based whenever the set of held handrails changes (the measured
+base is continuous), so the state after one execution is the start of the next.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Literal, Protocol, runtime_checkable
+
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+
+from r2op.errors import NameNotFoundError, R2opError
+from r2op.robot.kinematics import Kinematics
+from r2op.robot.model import BASE_NQ, Robot
+from r2op.run.trajectory import Trajectory
+
+FloatArray = npt.NDArray[np.float64]
+FaultKind = Literal["safety", "collision", "limit", "grasp", "hold", "start", "monitor"]
+GripperCommand = Literal["open", "close"]
+Status = Literal["ok", "fault"]
+_UP = np.array([0.0, 0.0, 1.0])
+
+
+class ObjectNotFound(NameNotFoundError):  # noqa: N818 - the name users see in messages
+    """An object name the backend does not know."""
+
+    kind = "object"
+
+
+class BackendError(R2opError):
+    """A request the backend cannot serve (a programming error, not a world fault)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Fault:
+    """A fault of the world or of the robot that stopped (or refused) a motion.
+
+    Attributes:
+        kind: ``safety`` (ARGOS band), ``collision``, ``limit`` (joint position/velocity),
+            ``grasp`` (capture failed), ``hold`` (a held gripper pulled off its handrail),
+            ``start`` (trajectory does not start at the measured state) or ``monitor``.
+        message: what happened, for people.
+        time: simulation time of the fault [s].
+        subtask: label of the subtask being executed.
+        joint: the joint concerned, if any.
+        value: the offending value (rad, rad/s, m, … as the message says).
+        limit: the limit it broke.
+        q: measured configuration at the fault.
+    """
+
+    kind: FaultKind
+    message: str
+    time: float
+    subtask: str = ""
+    joint: str | None = None
+    value: float | None = None
+    limit: float | None = None
+    q: FloatArray | None = None
+
+    def __str__(self) -> str:
+        where = f" in {self.subtask!r}" if self.subtask else ""
+        return f"{self.kind} fault at t={self.time:.3f} s{where}: {self.message}"
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-friendly fields (``q`` as a list)."""
+        return {
+            "kind": self.kind,
+            "message": self.message,
+            "time": self.time,
+            "subtask": self.subtask,
+            "joint": self.joint,
+            "value": self.value,
+            "limit": self.limit,
+            "q": None if self.q is None else [float(x) for x in self.q],
+        }
+
+
+class ExecutionFault(R2opError):  # noqa: N818 - a fault, as the robot calls it
+    """Raised by ``raise_for_fault`` when an execution or gripper action faulted."""
+
+    def __init__(self, fault: Fault) -> None:
+        self.fault = fault
+        super().__init__(str(fault))
+
+
+@dataclass(frozen=True)
+class Hold:
+    """A link holding a world-fixed object (a handrail): the link is fixed to the world.
+
+    Attributes:
+        link: the gripper frame.
+        object: the handrail.
+        grasp: the grasp frame of the handrail that was captured.
+        pose: world pose of the link when it closed (4 × 4).
+    """
+
+    link: str
+    object: str
+    grasp: str
+    pose: FloatArray = field(compare=False)
+
+
+@dataclass(frozen=True)
+class Attachment:
+    """A movable object that follows a link: ``T_world_object = T_world_link · link_to_object``."""
+
+    object: str
+    link: str
+    link_to_object: FloatArray = field(compare=False)
+
+
+@dataclass(frozen=True, eq=False)
+class MeasuredState:
+    """What the robot reports: the start state of the next subtask.
+
+    Attributes:
+        time: backend clock [s].
+        q: measured configuration (pinocchio layout, base in the world).
+        holds: links fixed to the world by a handrail, in the order they closed; the first is
+            the stance gripper.
+        grips: every closed gripper and what it holds, ``link → (object, grasp)``.
+        attached: objects following a link.
+        object_poses: world pose of every object (4 × 4).
+        roll_pitch: roll and pitch [rad] of the gimbal frame from level (world x, y axes).
+        drift: rotation vector [rad] of the ARGOS drift applied since the hold set last changed.
+        deflection: leg deflection [m] of the base applied since the hold set last changed.
+        fault: the latched safety fault, if any.
+    """
+
+    time: float
+    q: FloatArray
+    holds: tuple[Hold, ...]
+    grips: Mapping[str, tuple[str, str]]
+    attached: tuple[Attachment, ...]
+    object_poses: Mapping[str, FloatArray]
+    roll_pitch: tuple[float, float]
+    drift: FloatArray
+    deflection: FloatArray
+    fault: Fault | None = None
+
+    @property
+    def stance(self) -> str | None:
+        """The stance gripper (the first link holding a handrail), if any."""
+        return self.holds[0].link if self.holds else None
+
+    @property
+    def held_links(self) -> frozenset[str]:
+        """Links fixed to the world."""
+        return frozenset(h.link for h in self.holds)
+
+
+@dataclass(frozen=True, eq=False)
+class ExecutionSample:
+    """One controller sample, as passed to a monitor.
+
+    Attributes:
+        time: backend clock [s].
+        q: measured configuration.
+        q_commanded: the interpolated command.
+        roll_pitch: gimbal frame roll and pitch from level [rad].
+        subtask: label of the subtask.
+    """
+
+    time: float
+    q: FloatArray
+    q_commanded: FloatArray
+    roll_pitch: tuple[float, float]
+    subtask: str
+
+
+Monitor = Callable[[ExecutionSample], Fault | None]
+"""Called at every controller sample; returning a :class:`Fault` stops the execution."""
+CollisionCheck = Callable[[FloatArray], str | None]
+"""Given a measured configuration, a description of the colliding pair, or ``None``."""
+
+
+@dataclass(frozen=True, eq=False)
+class ExecutionResult:
+    """The outcome of one trajectory execution.
+
+    Attributes:
+        subtask: label passed to :meth:`Backend.execute`.
+        status: ``ok`` or ``fault``.
+        times: sample times on the backend clock [s], shape (m,).
+        q: measured configurations at the controller rate, shape (m, nq).
+        q_commanded: commanded configurations, shape (m, nq).
+        fault: the fault that stopped (or refused) the motion.
+        state: the measured state afterwards.
+    """
+
+    subtask: str
+    status: Status
+    times: FloatArray
+    q: FloatArray
+    q_commanded: FloatArray
+    fault: Fault | None
+    state: MeasuredState
+
+    @property
+    def ok(self) -> bool:
+        """True when the trajectory ran to its end."""
+        return self.status == "ok"
+
+    def raise_for_fault(self) -> None:
+        """Raise :class:`ExecutionFault` if the execution faulted."""
+        if self.fault is not None:
+            raise ExecutionFault(self.fault)
+
+
+@dataclass(frozen=True, eq=False)
+class GripperResult:
+    """The outcome of a gripper command.
+
+    Attributes:
+        link: the gripper frame.
+        command: ``open`` or ``close``.
+        ok: whether it succeeded.
+        object: the object grasped or released.
+        grasp: the grasp frame captured.
+        fault: a ``grasp`` fault when the capture failed.
+        state: the measured state afterwards.
+    """
+
+    link: str
+    command: GripperCommand
+    ok: bool
+    object: str | None
+    grasp: str | None
+    fault: Fault | None
+    state: MeasuredState
+
+    def raise_for_fault(self) -> None:
+        """Raise :class:`ExecutionFault` if the command faulted."""
+        if self.fault is not None:
+            raise ExecutionFault(self.fault)
+
+
+@dataclass(frozen=True)
+class BackendEvent:
+    """Something the backend did or noticed (grasp, release, attach, fault, …).
+
+    Attributes:
+        time: backend clock [s].
+        kind: ``execute``, ``grasp``, ``release``, ``attach``, ``detach`` or ``fault``.
+        message: for people.
+        subtask: label of the subtask, if any.
+        level: ``info``, ``warning`` or ``error``.
+    """
+
+    time: float
+    kind: str
+    message: str
+    subtask: str = ""
+    level: Literal["info", "warning", "error"] = "info"
+
+
+@runtime_checkable
+class Backend(Protocol):
+    """What the runner needs from a robot, simulated or real."""
+
+    def state(self) -> MeasuredState:
+        """The current measured state."""
+        ...
+
+    def execute(
+        self,
+        trajectory: Trajectory,
+        *,
+        subtask: str = "",
+        monitor: Monitor | None = None,
+        collision_check: CollisionCheck | None = None,
+    ) -> ExecutionResult:
+        """Track ``trajectory``; stop on the first fault (a refused trajectory never moves)."""
+        ...
+
+    def gripper(self, link: str, command: GripperCommand, *, subtask: str = "") -> GripperResult:
+        """Open or close the gripper at frame ``link``."""
+        ...
+
+    def attach(self, object_name: str, link: str) -> None:
+        """Make ``object_name`` follow ``link`` from its current relative pose."""
+        ...
+
+    def detach(self, object_name: str) -> None:
+        """Leave ``object_name`` where it is in the world."""
+        ...
+
+    def events(self) -> list[BackendEvent]:
+        """Events since the last call (the queue is emptied)."""
+        ...
+
+
+@dataclass(frozen=True)
+class SimObject:
+    """An object of the simulated world.
+
+    Attributes:
+        name: unique name (also its frame id in logs).
+        pose: world pose (4 × 4) at start.
+        grasps: grasp frames in the object frame (4 × 4 each); list both orientations of a
+            symmetric grasp.
+        fixed: True for a world-fixed object (a handrail: closing on it fixes the link to the
+            world); False for a movable one (a strap of a bag: closing attaches the object).
+    """
+
+    name: str
+    pose: FloatArray = field(compare=False)
+    grasps: Mapping[str, FloatArray] = field(default_factory=dict, compare=False)
+    fixed: bool = False
+
+
+@dataclass(frozen=True)
+class SimulationOptions:
+    """Options of :class:`SimulatedR2` (see the module docstring for the models).
+
+    Attributes:
+        seed: seed of every random draw.
+        rate: controller rate [Hz].
+        time_constant: first-order tracking lag τ [s].
+        settle_time: time tracked after the trajectory's end [s].
+        limit_tolerance: slack on position limits [rad] and, relative, on velocity limits.
+        start_tolerance: largest joint difference [rad] between the trajectory's start and
+            the measured state.
+        argos: simulate the ARGOS gimbal (drift and safety band).
+        gimbal_frame: the torso frame the gimbal holds.
+        argos_stiffness: rotational stiffness k of the gimbal about x and y [N·m/rad].
+        argos_max_drift: cap θ_max on the drift angle [rad].
+        argos_noise: σ of the drift noise per axis [rad].
+        argos_time_constant: time constant of drift and leg deflection [s].
+        double_support_drift_scale: factor on the drift with two or more handrails held.
+        safety_band: largest roll or pitch of the gimbal frame from level [rad].
+        gravity: gravitational acceleration g [m/s²].
+        leg_compliance: sag c_leg of the stance leg per metre of CoM lever arm [m/m].
+        leg_deflection_max: cap δ_max on the sag [m].
+        leg_noise: σ of the sag noise [m].
+        capture_position: largest gripper-to-grasp-frame distance for a grasp [m].
+        capture_angle: largest gripper-to-grasp-frame rotation for a grasp [rad].
+        hold_position_tolerance: largest drift of a non-stance held gripper [m].
+        hold_angle_tolerance: largest rotation of a non-stance held gripper [rad].
+        collision_period: period of collision and hold checks [s].
+        gripper_time: time a gripper command takes [s].
+    """
+
+    seed: int = 0
+    rate: float = 500.0
+    time_constant: float = 0.02
+    settle_time: float = 0.1
+    limit_tolerance: float = 1e-6
+    start_tolerance: float = 0.02
+    argos: bool = True
+    gimbal_frame: str = "r2/waist_center"
+    argos_stiffness: float = 1.0e4
+    argos_max_drift: float = math.radians(0.5)
+    argos_noise: float = math.radians(0.02)
+    argos_time_constant: float = 0.3
+    double_support_drift_scale: float = 0.1
+    safety_band: float = math.radians(3.0)
+    gravity: float = 9.81
+    leg_compliance: float = 0.005
+    leg_deflection_max: float = 0.005
+    leg_noise: float = 2e-4
+    capture_position: float = 0.02
+    capture_angle: float = 0.15
+    hold_position_tolerance: float = 0.01
+    hold_angle_tolerance: float = 0.05
+    collision_period: float = 0.02
+    gripper_time: float = 0.5
+
+    def __post_init__(self) -> None:
+        positive = ("rate", "time_constant", "argos_stiffness", "argos_time_constant")
+        for name in positive:
+            if not getattr(self, name) > 0.0:
+                raise ValueError(f"SimulationOptions.{name} must be > 0, got {getattr(self, name)}")
+        for name, value in vars(self).items():
+            if isinstance(value, float) and value < 0.0:
+                raise ValueError(f"SimulationOptions.{name} must be ≥ 0, got {value}")
+
+
+def roll_pitch(rotation: FloatArray, level: FloatArray) -> tuple[float, float]:
+    """Roll and pitch [rad] of ``rotation`` from ``level`` (world x and y components).
+
+    The swing of the world vertical, ``ẑ → R Rₗᵀ ẑ``, as a rotation vector; yaw is ignored.
+    """
+    up = (rotation @ level.T) @ _UP
+    axis = np.cross(_UP, up)
+    sine = float(np.linalg.norm(axis))
+    angle = math.atan2(sine, float(np.dot(_UP, up)))
+    if sine < 1e-15:
+        return 0.0, 0.0
+    swing = axis * (angle / sine)
+    return float(swing[0]), float(swing[1])
+
+
+def _rotation_about(point: FloatArray, rotvec: FloatArray) -> pin.SE3:
+    rotation = pin.exp3(rotvec)
+    return pin.SE3(rotation, point - rotation @ point)
+
+
+def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:
+    norm = float(np.linalg.norm(vector))
+    return vector if norm <= limit else vector * (limit / norm)
+
+
+def _pose_error(a: pin.SE3, b: pin.SE3) -> tuple[float, float]:
+    distance = float(np.linalg.norm(a.translation - b.translation))
+    angle = float(np.linalg.norm(pin.log3(a.rotation.T @ b.rotation)))
+    return distance, angle
+
+
+class SimulatedR2:
+    """A kinematic simulation of R2 in ARGOS (see the module docstring).
+
+    Args:
+        robot: the robot model.
+        q: initial configuration (the robot hangs level in ARGOS, nothing held).
+        objects: the world's objects (handrails, bags).
+        options: simulation options.
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        q: npt.ArrayLike,
+        objects: Iterable[SimObject] = (),
+        options: SimulationOptions | None = None,
+    ) -> None:
+        self.robot = robot
+        self.options = options or SimulationOptions()
+        self._kin = Kinematics(robot)
+        self._rng = np.random.default_rng(self.options.seed)
+        q0 = np.array(q, dtype=np.float64)
+        if q0.shape != (robot.nq,):
+            raise BackendError(f"q must have {robot.nq} values, got shape {q0.shape}")
+        self._objects = {o.name: o for o in objects}
+        self._object_pose = {o.name: np.array(o.pose, dtype=np.float64) for o in objects}
+        self._qj = q0[BASE_NQ:].copy()
+        self._base_nominal = robot.base_of(q0)
+        self._anchor: tuple[int, pin.SE3] | None = None
+        self._theta = np.zeros(3)
+        self._theta_bias = np.zeros(3)
+        self._delta = np.zeros(3)
+        self._delta_bias = np.zeros(3)
+        self._drift_gain = 1.0
+        self._holds: dict[str, Hold] = {}
+        self._grips: dict[str, tuple[str, str]] = {}
+        self._attached: dict[str, Attachment] = {}
+        self._events: list[BackendEvent] = []
+        self._time = 0.0
+        self._fault: Fault | None = None
+        self._mass = float(pin.computeTotalMass(robot.model))
+        self._noise_theta = np.zeros(3)
+        self._noise_delta = 0.0
+        self._gimbal_id = robot.frame_id(self.options.gimbal_frame) if self.options.argos else 0
+        com_b = self._base_kinematics(self._qj)
+        gimbal_b = self._kin.data.oMf[self._gimbal_id]
+        self._gimbal_point = gimbal_b.actInv(com_b) if self._mass > 0.0 else np.zeros(3)
+        self._level = self._base_nominal.rotation @ gimbal_b.rotation
+        self._q = q0
+        self._roll_pitch = (0.0, 0.0)
+        self._previous_tilt = 0.0
+
+    # ----------------------------------------------------------------------------- queries
+
+    def state(self) -> MeasuredState:
+        """The current measured state."""
+        return self._state()
+
+    def events(self) -> list[BackendEvent]:
+        """Events since the last call (the queue is emptied)."""
+        events, self._events = self._events, []
+        return events
+
+    def reset_fault(self) -> None:
+        """Clear a latched safety fault (as an operator does after inspecting the robot)."""
+        self._fault = None
+
+    # --------------------------------------------------------------------------- execution
+
+    def execute(
+        self,
+        trajectory: Trajectory,
+        *,
+        subtask: str = "",
+        monitor: Monitor | None = None,
+        collision_check: CollisionCheck | None = None,
+    ) -> ExecutionResult:
+        """Track ``trajectory`` at the controller rate, then settle for ``settle_time``.
+
+        The trajectory is refused before moving (``start`` or ``limit`` fault) when it does
+        not begin at the measured joints or breaks a joint position or velocity limit. While
+        moving, a ``safety`` fault (ARGOS band), a ``collision`` (from ``collision_check``,
+        every ``collision_period``), a ``hold`` fault (a held gripper other than the stance
+        moved off its handrail) or a fault returned by ``monitor`` stops the robot where it
+        is. The base placement in ``trajectory`` is followed only while no handrail is held.
+        """
+        opts = self.options
+        if trajectory.nq != self.robot.nq:
+            raise BackendError(f"trajectory has nq={trajectory.nq}, the robot {self.robot.nq}")
+        start_q = self._q.copy()
+        refusal = self._fault or self._refusal(trajectory, subtask)
+        if refusal is not None:
+            if refusal is self._fault:
+                refusal = Fault(
+                    "safety",
+                    f"safety fault latched ({self._fault.message}); reset before moving",
+                    self._time,
+                    subtask,
+                    q=start_q,
+                )
+            return self._finish(subtask, [self._time], [start_q], [start_q], refusal)
+
+        self._noise_theta = np.array([*self._rng.normal(0.0, opts.argos_noise, 2), 0.0])
+        self._noise_delta = float(self._rng.normal(0.0, opts.leg_noise))
+        self._event("execute", f"executing {trajectory.duration:.3f} s trajectory", subtask)
+        dt = 1.0 / opts.rate
+        alpha = 1.0 - math.exp(-dt / opts.time_constant)
+        beta = 1.0 - math.exp(-dt / opts.argos_time_constant)
+        steps = math.ceil((trajectory.duration + opts.settle_time) / dt - 1e-9)
+        check_every = max(1, round(opts.collision_period / dt))
+        t0 = self._time
+        times, measured, commanded = [t0], [start_q], [trajectory.sample(0.0)]
+        fault: Fault | None = None
+        for k in range(1, steps + 1):
+            command = trajectory.sample(k * dt)
+            self._step(command, alpha, beta)
+            time = t0 + k * dt
+            q = self._q.copy()
+            times.append(time)
+            measured.append(q)
+            commanded.append(command)
+            fault = self._check(q, time, subtask, collision_check if k % check_every == 0 else None)
+            if fault is None and monitor is not None:
+                fault = monitor(ExecutionSample(time, q, command, self._roll_pitch, subtask))
+            if fault is not None:
+                break
+        self._time = times[-1]
+        if fault is not None and fault.kind == "safety":
+            self._fault = fault
+        return self._finish(subtask, times, measured, commanded, fault)
+
+    def _finish(
+        self,
+        subtask: str,
+        times: list[float],
+        measured: list[FloatArray],
+        commanded: list[FloatArray],
+        fault: Fault | None,
+    ) -> ExecutionResult:
+        if fault is not None:
+            self._event("fault", str(fault), subtask, "error")
+        return ExecutionResult(
+            subtask,
+            "ok" if fault is None else "fault",
+            np.array(times),
+            np.array(measured),
+            np.array(commanded),
+            fault,
+            self._state(),
+        )
+
+    def _refusal(self, trajectory: Trajectory, subtask: str) -> Fault | None:
+        """The first reason not to start ``trajectory``, checked before moving."""
+        robot, opts, now = self.robot, self.options, self._time
+        names = robot.joint_names
+        joints = trajectory.q[:, BASE_NQ:]
+        gap = np.abs(joints[0] - self._qj)
+        if gap.max(initial=0.0) > opts.start_tolerance:
+            j = int(np.argmax(gap))
+            return Fault(
+                "start",
+                f"trajectory starts {gap[j]:.4f} rad from the measured {names[j]} "
+                f"(tolerance {opts.start_tolerance} rad)",
+                now,
+                subtask,
+                names[j],
+                float(joints[0, j]),
+                opts.start_tolerance,
+                self._q.copy(),
+            )
+        candidates: list[tuple[float, Fault]] = []
+        tol = opts.limit_tolerance
+        outside = (joints < robot.lower - tol) | (joints > robot.upper + tol)
+        if outside.any():
+            i, j = (int(x) for x in np.argwhere(outside)[0])
+            value = float(joints[i, j])
+            limit = float(robot.lower[j] if value < robot.lower[j] else robot.upper[j])
+            candidates.append(
+                (
+                    float(trajectory.times[i]),
+                    Fault(
+                        "limit",
+                        f"{names[j]} position {value:.4f} rad at t={trajectory.times[i]:.3f} s "
+                        f"is outside [{robot.lower[j]:.4f}, {robot.upper[j]:.4f}] rad",
+                        now,
+                        subtask,
+                        names[j],
+                        value,
+                        limit,
+                        self._q.copy(),
+                    ),
+                )
+            )
+        rates = [(trajectory.times[:-1], trajectory.joint_rates())]
+        if trajectory.v is not None:
+            rates.append((trajectory.times, trajectory.v[:, BASE_NQ - 1 :]))
+        for rate_times, rate in rates:
+            fast = np.abs(rate) > robot.velocity_limit * (1.0 + tol)
+            if fast.any():
+                i, j = (int(x) for x in np.argwhere(fast)[0])
+                value = float(rate[i, j])
+                candidates.append(
+                    (
+                        float(rate_times[i]),
+                        Fault(
+                            "limit",
+                            f"{names[j]} velocity {value:.4f} rad/s at t={rate_times[i]:.3f} s "
+                            f"exceeds its limit {robot.velocity_limit[j]:.4f} rad/s",
+                            now,
+                            subtask,
+                            names[j],
+                            value,
+                            float(robot.velocity_limit[j]),
+                            self._q.copy(),
+                        ),
+                    )
+                )
+        return min(candidates, key=lambda c: c[0])[1] if candidates else None
+
+    def _base_kinematics(self, joints: FloatArray) -> FloatArray:
+        """Frame placements relative to the base at ``joints``; returns the CoM in the base."""
+        q = np.concatenate([[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], joints])
+        model, data = self._kin.model, self._kin.data
+        if self._mass > 0.0:
+            com = np.array(pin.centerOfMass(model, data, q))
+        else:
+            pin.forwardKinematics(model, data, q)
+            com = np.zeros(3)
+        pin.updateFramePlacements(model, data)
+        return com
+
+    def _nominal_base(self) -> pin.SE3:
+        """Base placement before drift (after :meth:`_base_kinematics`)."""
+        if self._anchor is None:
+            return self._base_nominal
+        frame_id, pose = self._anchor
+        return pose * self._kin.data.oMf[frame_id].inverse()
+
+    def _step(self, command: FloatArray, alpha: float, beta: float) -> None:
+        """Advance one tick towards ``command``: joints, base, drift, deflection."""
+        opts = self.options
+        self._qj += alpha * (command[BASE_NQ:] - self._qj)
+        if self._anchor is None:
+            target = self.robot.base_of(command)
+            step = pin.log6(self._base_nominal.actInv(target)) * alpha
+            self._base_nominal = self._base_nominal * pin.exp6(step)
+        com_b = self._base_kinematics(self._qj)
+        nominal = self._nominal_base()
+        gimbal_b = self._kin.data.oMf[self._gimbal_id]
+        gimbal_point = nominal.act(gimbal_b.act(self._gimbal_point))
+        com = nominal.act(com_b)
+        if opts.argos and self._mass > 0.0:
+            d = com - gimbal_point
+            gain = self._mass * opts.gravity / opts.argos_stiffness
+            target = gain * np.array([-d[1], d[0], 0.0]) + self._noise_theta
+            target = _clip_norm(target, opts.argos_max_drift)
+            self._theta += beta * (target - self._theta)
+        pivot = gimbal_point if self._anchor is None else self._anchor[1].translation
+        if len(self._holds) == 1 and opts.leg_compliance > 0.0:
+            lever = com - pivot
+            sag = opts.leg_compliance * math.hypot(lever[0], lever[1]) + self._noise_delta
+            sag = min(max(sag, 0.0), opts.leg_deflection_max)
+            self._delta += beta * (np.array([0.0, 0.0, -sag]) - self._delta)
+        drift = _rotation_about(pivot, self._drift_gain * (self._theta - self._theta_bias))
+        deflection = pin.SE3(np.eye(3), self._delta - self._delta_bias)
+        base = deflection * drift * nominal
+        self._q = np.concatenate([pin.SE3ToXYZQUAT(base), self._qj])
+        if opts.argos:
+            self._previous_tilt = max(abs(self._roll_pitch[0]), abs(self._roll_pitch[1]))
+            self._roll_pitch = roll_pitch(base.rotation @ gimbal_b.rotation, self._level)
+
+    def _check(
+        self, q: FloatArray, time: float, subtask: str, collision_check: CollisionCheck | None
+    ) -> Fault | None:
+        """Safety band every tick (a tilt outside the band that is growing; motions back
+        towards level are allowed); collisions and held grippers when ``collision_check`` is
+        due (the hold check runs on the same schedule)."""
+        opts = self.options
+        roll, pitch = self._roll_pitch
+        tilt = max(abs(roll), abs(pitch))
+        if opts.argos and tilt > opts.safety_band and tilt > self._previous_tilt:
+            axis, value = ("roll", roll) if abs(roll) >= abs(pitch) else ("pitch", pitch)
+            return Fault(
+                "safety",
+                f"ARGOS gimbal {axis} {math.degrees(value):.2f}° of {opts.gimbal_frame} "
+                f"left the ±{math.degrees(opts.safety_band):.2f}° band",
+                time,
+                subtask,
+                value=value,
+                limit=opts.safety_band,
+                q=q,
+            )
+        if collision_check is None:
+            return None
+        if len(self._holds) > 1:
+            base = self.robot.base_of(q)
+            for hold in list(self._holds.values())[1:]:
+                pose = base * self._kin.data.oMf[self.robot.frame_id(hold.link)]
+                distance, angle = _pose_error(pose, pin.SE3(hold.pose))
+                if distance > opts.hold_position_tolerance or angle > opts.hold_angle_tolerance:
+                    return Fault(
+                        "hold",
+                        f"{hold.link} moved {distance * 1000:.1f} mm / "
+                        f"{math.degrees(angle):.2f}° off handrail {hold.object}",
+                        time,
+                        subtask,
+                        value=distance,
+                        limit=opts.hold_position_tolerance,
+                        q=q,
+                    )
+        collision = collision_check(q)
+        if collision is not None:
+            return Fault("collision", collision, time, subtask, q=q)
+        return None
+
+    # ------------------------------------------------------------------------ the grippers
+
+    def gripper(self, link: str, command: GripperCommand, *, subtask: str = "") -> GripperResult:
+        """Close (capture the nearest grasp frame within the capture tolerance) or open.
+
+        Closing on a handrail (a fixed :class:`SimObject`) fixes the link to the world;
+        closing on a movable object attaches it to the link. A capture outside the tolerance
+        is a ``grasp`` fault (nothing changes). Opening releases what the link held; a
+        released movable object stays in the world unless another gripper holds it.
+        """
+        frame_id = self.robot.frame_id(link)
+        if command not in ("open", "close"):
+            raise BackendError(f'gripper command must be "open" or "close", got {command!r}')
+        if self._fault is not None:
+            fault = Fault(
+                "safety", f"safety fault latched ({self._fault.message})", self._time, subtask
+            )
+            return self._gripper_result(link, command, None, None, fault)
+        self._time += self.options.gripper_time
+        link_pose = self._frame_pose(frame_id)
+        poses = self._poses()
+        if command == "open":
+            return self._open(link, link_pose, subtask)
+        if link in self._grips:
+            held, grasp = self._grips[link]
+            return self._gripper_result(link, command, held, grasp, None)
+        best: tuple[float, float, str, str] | None = None
+        for candidate in self._objects.values():
+            object_pose = pin.SE3(poses[candidate.name])
+            for grasp, local in candidate.grasps.items():
+                distance, angle = _pose_error(link_pose, object_pose * pin.SE3(local))
+                if best is None or (distance, angle) < best[:2]:
+                    best = (distance, angle, candidate.name, grasp)
+        opts = self.options
+        if best is None or best[0] > opts.capture_position or best[1] > opts.capture_angle:
+            if best is None:
+                message = f"{link} closed on nothing: the world has no grasp frames"
+            else:
+                message = (
+                    f"{link} is {best[0] * 1000:.1f} mm / {math.degrees(best[1]):.1f}° from the "
+                    f"nearest grasp frame {best[2]}/{best[3]} (capture tolerance "
+                    f"{opts.capture_position * 1000:.1f} mm / "
+                    f"{math.degrees(opts.capture_angle):.1f}°)"
+                )
+            nearest = None if best is None else best[0]
+            limit = opts.capture_position
+            fault = Fault("grasp", message, self._time, subtask, None, nearest, limit, self._q)
+            self._event("fault", str(fault), subtask, "error")
+            return self._gripper_result(link, command, None, None, fault)
+        _, _, name, grasp = best
+        self._grips[link] = (name, grasp)
+        if self._objects[name].fixed:
+            self._holds[link] = Hold(link, name, grasp, np.array(link_pose.homogeneous))
+            self._reanchor()
+            self._event("grasp", f"{link} holds handrail {name} ({grasp})", subtask)
+        else:
+            if name not in self._attached:
+                relative = link_pose.actInv(pin.SE3(poses[name]))
+                self._attached[name] = Attachment(name, link, np.array(relative.homogeneous))
+            self._event("grasp", f"{link} grasped {name} ({grasp})", subtask)
+        return self._gripper_result(link, command, name, grasp, None)
+
+    def _open(self, link: str, link_pose: pin.SE3, subtask: str) -> GripperResult:
+        if link not in self._grips:
+            return self._gripper_result(link, "open", None, None, None)
+        name, grasp = self._grips.pop(link)
+        if link in self._holds:
+            del self._holds[link]
+            self._reanchor()
+        attachment = self._attached.get(name)
+        if attachment is not None and attachment.link == link:
+            object_pose = link_pose * pin.SE3(attachment.link_to_object)
+            others = [other for other, (obj, _) in self._grips.items() if obj == name]
+            del self._attached[name]
+            if others:
+                other_pose = self._frame_pose(self.robot.frame_id(others[0]))
+                relative = other_pose.actInv(object_pose)
+                self._attached[name] = Attachment(name, others[0], np.array(relative.homogeneous))
+            else:
+                self._object_pose[name] = np.array(object_pose.homogeneous)
+        self._event("release", f"{link} released {name}", subtask)
+        return self._gripper_result(link, "open", name, grasp, None)
+
+    def _gripper_result(
+        self,
+        link: str,
+        command: GripperCommand,
+        obj: str | None,
+        grasp: str | None,
+        fault: Fault | None,
+    ) -> GripperResult:
+        return GripperResult(link, command, fault is None, obj, grasp, fault, self._state())
+
+    def attach(self, object_name: str, link: str) -> None:
+        """Make movable object ``object_name`` follow ``link`` from where both are now."""
+        obj = self._object(object_name)
+        if obj.fixed:
+            raise BackendError(f"{object_name} is fixed to the world and cannot be attached")
+        link_pose = self._frame_pose(self.robot.frame_id(link))
+        object_pose = pin.SE3(self._poses()[object_name])
+        relative = link_pose.actInv(object_pose)
+        self._attached[object_name] = Attachment(object_name, link, np.array(relative.homogeneous))
+        self._event("attach", f"{object_name} attached to {link}")
+
+    def detach(self, object_name: str) -> None:
+        """Leave ``object_name`` at its current world pose (grips on it are dropped)."""
+        self._object(object_name)
+        pose = self._poses()[object_name]
+        self._attached.pop(object_name, None)
+        for link in [k for k, (obj, _) in self._grips.items() if obj == object_name]:
+            del self._grips[link]
+        self._object_pose[object_name] = pose
+        self._event("detach", f"{object_name} detached")
+
+    # --------------------------------------------------------------------------- internals
+
+    def _object(self, name: str) -> SimObject:
+        try:
+            return self._objects[name]
+        except KeyError:
+            raise ObjectNotFound(name, self._objects) from None
+
+    def _frame_pose(self, frame_id: int) -> pin.SE3:
+        """World pose of a frame at the measured configuration."""
+        self._kin.update(self._q)
+        return self._kin.data.oMf[frame_id].copy()
+
+    def _poses(self) -> dict[str, FloatArray]:
+        """World poses of every object and of every link gripping or carrying one."""
+        self._kin.update(self._q)
+        data, robot = self._kin.data, self.robot
+        out: dict[str, FloatArray] = {}
+        for name, pose in self._object_pose.items():
+            attachment = self._attached.get(name)
+            if attachment is None:
+                out[name] = pose.copy()
+            else:
+                link = data.oMf[robot.frame_id(attachment.link)]
+                out[name] = np.asarray(link.homogeneous @ attachment.link_to_object)
+        for link in self._grips:
+            out.setdefault(link, np.asarray(data.oMf[robot.frame_id(link)].homogeneous))
+        return out
+
+    def _reanchor(self) -> None:
+        """Re-base after the hold set changed, keeping the measured base where it is."""
+        base = self.robot.base_of(self._q)
+        self._base_kinematics(self._qj)
+        if self._holds:
+            stance = next(iter(self._holds))
+            frame_id = self.robot.frame_id(stance)
+            self._anchor = (frame_id, base * self._kin.data.oMf[frame_id])
+        else:
+            self._anchor = None
+            self._base_nominal = base
+        self._theta_bias = self._theta.copy()
+        self._delta_bias = self._delta.copy()
+        self._drift_gain = 1.0 if len(self._holds) <= 1 else self.options.double_support_drift_scale
+
+    def _state(self) -> MeasuredState:
+        poses = self._poses()
+        q = self._q.copy()
+        q.setflags(write=False)
+        return MeasuredState(
+            time=self._time,
+            q=q,
+            holds=tuple(self._holds.values()),
+            grips=dict(self._grips),
+            attached=tuple(self._attached.values()),
+            object_poses={name: poses[name] for name in self._object_pose},
+            roll_pitch=self._roll_pitch,
+            drift=self._drift_gain * (self._theta - self._theta_bias),
+            deflection=self._delta - self._delta_bias,
+            fault=self._fault,
+        )
+
+    def _event(
+        self,
+        kind: str,
+        message: str,
+        subtask: str = "",
+        level: Literal["info", "warning", "error"] = "info",
+    ) -> None:
+        self._events.append(BackendEvent(self._time, kind, message, subtask, level))
