@@ -125,6 +125,8 @@ class RobotDescription(_Model):
         name: robot name, as operations refer to it.
         urdf: the URDF file, relative to the robot folder.
         base: the link carrying the free-flyer joint (the URDF root).
+        torso: the frame that roots upper-body motions (default: ``base``).
+        free_floating: subtasks may plan with no grounded (tightly held) frame.
         groups: planning groups by name.
         end_effectors: end effectors by name.
         poses: named poses: a value [rad] for every moving joint.
@@ -137,6 +139,8 @@ class RobotDescription(_Model):
     name: str
     urdf: str
     base: str
+    torso: str | None = None
+    free_floating: bool = False
     groups: dict[str, Group]
     end_effectors: dict[str, EndEffector] = {}
     poses: dict[str, dict[str, float]] = {}

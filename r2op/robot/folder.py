@@ -93,6 +93,11 @@ class RobotFolder:
         return self.description.name
 
     @property
+    def torso(self) -> str:
+        """The frame that roots upper-body motions."""
+        return self.description.torso or self.description.base
+
+    @property
     def urdf_path(self) -> Path:
         """Absolute path of the URDF."""
         return self.path / self.description.urdf
@@ -152,6 +157,8 @@ class RobotFolder:
         problems: list[str] = []
         if d.base != self.tree.root:
             problems.append(f"base {d.base} is not the URDF root {self.tree.root}")
+        if d.torso is not None and d.torso not in links:
+            problems.append(f"torso {d.torso} is not a link")
         for name, ee in d.end_effectors.items():
             if ee.tip not in links:
                 problems.append(f"end effector {name}: tip {ee.tip} is not a link")

@@ -1,0 +1,83 @@
+"""Which frame roots a subtask, and which joints move in it.
+
+The root frame is the frame a subtask's motion is planned from (Baker et al., Sec. IV-A: "the
+constrained frame becomes the root frame of the kinematic tree"):
+
+* When every frame a goal moves lies strictly inside the torso's subtree (hands, arms), the
+  torso roots the motion: only the joints between it and those frames move, so whatever holds
+  the robot (fixed grippers, and the path constraints on the lower body) stays as it was.
+* Otherwise the root is the tightly held frame (normally a fixed gripper) nearest the torso,
+  and every joint on the paths from it to the constrained frames moves, together with the
+  floating base (which follows from the root being held).
+* With nothing held, a free-floating robot is rooted at its torso with the floating base
+  free; any other robot cannot move such a subtask (the validator reports it).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+from r2op.robot.graph import KinematicGraph
+
+RootReason = Literal["upper-body", "held", "free-floating", "ungrounded"]
+
+
+@dataclass(frozen=True)
+class RootChoice:
+    """The root of a subtask and what moves.
+
+    Attributes:
+        root: the root frame.
+        reason: why (see the module docstring); ``ungrounded`` means no valid choice.
+        joints: the moving joints, in graph order from the root.
+        floating_base: the free-flyer base moves.
+    """
+
+    root: str
+    reason: RootReason
+    joints: tuple[str, ...]
+    floating_base: bool
+
+
+def choose_root(
+    graph: KinematicGraph,
+    torso: str,
+    *,
+    moved: Sequence[str],
+    constrained: Iterable[str],
+    held: Sequence[str],
+    free_floating: bool = False,
+) -> RootChoice:
+    """Choose the root frame and the moving joints of one subtask.
+
+    Args:
+        graph: the robot's kinematic graph (robot frames only).
+        torso: the frame that roots upper-body motions.
+        moved: robot frames the subtask's goal moves (goal constraints' frames and robot
+            bases, joints' child links of a joint-space goal), in source order.
+        constrained: every robot frame of the subtask's constraints (path, goal, fixed).
+        held: frames of tight global constraints (fixed links), in source order.
+        free_floating: the robot may move with nothing held.
+    """
+    upper = set(graph.subtree(torso)) - {torso}
+    if moved and all(frame in upper for frame in moved):
+        return RootChoice(torso, "upper-body", _joints_towards(graph, torso, moved), False)
+    if held:
+        distance = graph.distances(torso)
+        root = min(held, key=lambda frame: (distance.get(frame, 1 << 30), held.index(frame)))
+        targets = [f for f in (*moved, *constrained, *held) if f != root]
+        return RootChoice(root, "held", _joints_towards(graph, root, targets), True)
+    reason: RootReason = "free-floating" if free_floating else "ungrounded"
+    targets = [*moved, *constrained]
+    return RootChoice(torso, reason, _joints_towards(graph, torso, targets), free_floating)
+
+
+def _joints_towards(graph: KinematicGraph, root: str, frames: Iterable[str]) -> tuple[str, ...]:
+    """Moving joints on the paths from ``root`` to each frame, each once, in path order."""
+    joints: dict[str, None] = {}
+    for frame in frames:
+        for joint in graph.moving_joints_between(root, frame):
+            joints.setdefault(joint, None)
+    return tuple(joints)

@@ -1,0 +1,59 @@
+"""``r2op robot ...`` through the real console script."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+
+def r2op(*args: str) -> subprocess.CompletedProcess[str]:
+    """Run the r2op command line as a user would (the installed script, else the module)."""
+    script = shutil.which("r2op")
+    command = [script] if script else [sys.executable, "-m", "r2op.cli"]
+    return subprocess.run([*command, *args], capture_output=True, text=True, timeout=120)
+
+
+def test_robot_show_lists_groups_tips_poses_and_counts() -> None:
+    result = r2op("robot", "show", "r2c6")
+    assert result.returncode == 0, result.stderr
+    out = result.stdout
+    for expected in (
+        "35 (floating base + 29 joints)",
+        "whole_body",
+        "r2/left_palm",
+        "r2/left_leg/gripper/tip",
+        "stow",
+        "ready",
+        "r2/waist/joint0",
+    ):
+        assert expected in out
+    assert "Traceback" not in out + result.stderr
+
+
+def test_robot_frames_json_gives_positions_at_a_pose() -> None:
+    result = r2op("robot", "frames", "planar3", "--pose", "home", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    rows = {row["frame"]: row for row in json.loads(result.stdout)}
+    assert rows["tip"]["position"] == [1.2, 0.0, 0.0]
+    assert rows["tip"]["joints_from_root"] == 3
+    assert rows["link2"]["joint"] == "joint2"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("robot", "show", "r2c7"), 'robot "r2c7" not found — did you mean "r2c6"?'),
+        (("robot", "frames", "r2c6", "--pose", "stwo"), 'pose "stwo" not found'),
+    ],
+)
+def test_unknown_names_are_usage_errors_without_traceback(
+    args: tuple[str, ...], message: str
+) -> None:
+    result = r2op(*args)
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert "Traceback" not in result.stderr
