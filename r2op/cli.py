@@ -9,6 +9,7 @@ import enum
 import json
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from pathlib import Path
 from typing import Annotated, NoReturn
 
 import typer
@@ -21,8 +22,8 @@ class ExitCode(enum.IntEnum):
     """Process exit codes of every r2op command."""
 
     OK = 0
-    INVALID = 1  # the input has errors (or warnings with --strict)
-    USAGE = 2  # bad arguments, unknown robot, unreadable file
+    INVALID = 1  # the operation has errors (or warnings with --strict)
+    USAGE = 2  # bad arguments, a file that does not exist, an unknown robot given directly
     PLANNING_FAILED = 3
     EXECUTION_FAULT = 4
 
@@ -58,6 +59,42 @@ def _user_errors() -> Iterator[None]:
 
 
 RobotArg = Annotated[str, typer.Argument(help="Robot name (a folder under robots/) or path.")]
+
+
+class Format(enum.StrEnum):
+    """Output formats of diagnostics."""
+
+    full = "full"
+    concise = "concise"
+    json = "json"
+    github = "github"
+
+
+@app.command()
+def validate(
+    files: Annotated[list[Path], typer.Argument(help="Operation files.", show_default=False)],
+    output: Annotated[
+        Format | None,
+        typer.Option("--format", help="full (default on a terminal) or concise, json, github."),
+    ] = None,
+    strict: Annotated[bool, typer.Option(help="Warnings fail the check too.")] = False,
+    allow_outside: Annotated[
+        bool, typer.Option(help="Allow scene files outside the operation's folder.")
+    ] = False,
+) -> None:
+    """Check operations before anything moves: every problem, located, with a hint."""
+    from r2op.check.render import render
+    from r2op.check.validate import validate_files
+
+    missing = [f for f in files if not f.is_file()]
+    if missing:
+        errors.print(f"[bold red]error:[/] no such file: {missing[0]}")
+        _exit(ExitCode.USAGE)
+    reports = validate_files(files, allow_outside=allow_outside)
+    chosen = output or (Format.full if console.is_terminal else Format.concise)
+    render(reports, chosen.value, console if chosen is Format.full else None)
+    failed = any(r.has_errors or (strict and r.has_warnings) for r in reports)
+    _exit(ExitCode.INVALID if failed else ExitCode.OK)
 
 
 @robot_app.command("show")

@@ -3,18 +3,15 @@
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
-import sys
 
 import pytest
+from cli_helpers import r2op_command
 
 
 def r2op(*args: str) -> subprocess.CompletedProcess[str]:
-    """Run the r2op command line as a user would (the installed script, else the module)."""
-    script = shutil.which("r2op")
-    command = [script] if script else [sys.executable, "-m", "r2op.cli"]
-    return subprocess.run([*command, *args], capture_output=True, text=True, timeout=120)
+    """Run ``r2op ARGS`` as a user would."""
+    return subprocess.run(r2op_command(*args), capture_output=True, text=True, timeout=120)
 
 
 def test_robot_show_lists_groups_tips_poses_and_counts() -> None:

@@ -1,0 +1,36 @@
+"""A joint goal value outside the joint's URDF limits: no configuration reaches it.
+
+Passing:
+
+    version: 1
+    name: demo
+    robot: r2c6
+    subtasks:
+      - {name: turn, goal: {joints: {r2/waist/joint0: 0.3}}}
+
+Failing:
+
+    version: 1
+    name: demo
+    robot: r2c6
+    subtasks:
+      - {name: turn, goal: {joints: {r2/waist/joint0: 4.0}}}
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from r2op.check.context import Context
+from r2op.check.diagnostics import Diagnostic, Severity
+from r2op.check.rules.start_joint_limits import out_of_limits
+
+CODE = "R402"
+NAME = "goal-joint-limits"
+SEVERITY = Severity.ERROR
+NEEDS_ROBOT = True
+
+
+def check(ctx: Context) -> Iterator[Diagnostic]:
+    """Joint goals out of limits."""
+    return out_of_limits(ctx, start=False)

@@ -1,0 +1,44 @@
+"""A subtask names a constraint that `constraints:` does not define.
+
+Passing:
+
+    version: 1
+    name: demo
+    robot: r2c6
+    constraints:
+      level: {frame: r2/waist_center, orientation: {tolerance: [0.01, 0.01, .inf]}}
+    subtasks:
+      - {name: turn, path: [level], goal: {joints: {r2/waist/joint0: 0.3}}}
+
+Failing:
+
+    version: 1
+    name: demo
+    robot: r2c6
+    constraints:
+      level: {frame: r2/waist_center, orientation: {tolerance: [0.01, 0.01, .inf]}}
+    subtasks:
+      - {name: turn, path: [levle], goal: {joints: {r2/waist/joint0: 0.3}}}
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from r2op.check.context import Context, suggestion
+from r2op.check.diagnostics import Diagnostic, Severity
+
+CODE = "R102"
+NAME = "unknown-constraint"
+SEVERITY = Severity.ERROR
+NEEDS_ROBOT = False
+
+
+def check(ctx: Context) -> Iterator[Diagnostic]:
+    """References to undefined named constraints."""
+    defined = ctx.operation.constraints
+    for name, path in ctx.references():
+        if name not in defined:
+            listed = ", ".join(f"`{n}`" for n in defined) or "none are defined"
+            hint = suggestion(name, defined) or f"named constraints: {listed}"
+            yield ctx.diagnostic(CODE, SEVERITY, f"unknown constraint `{name}`", path, hint)
