@@ -6,7 +6,7 @@ goal constraints, waypoint goals, joint and pose goals, grasps, releases, docks 
 changes, cycling through the CTB-retrieval pattern) in a temporary folder, then times
 
 * in-process: ``validate_files`` (robot read, load, every rule), best and median of R runs;
-* subprocess: ``python -m r2op.check.validate FILE --format concise``, wall time including
+* subprocess: ``r2op validate FILE --format concise`` (``python -m r2op.cli``), wall time with
   interpreter start-up and imports, best and median of R runs.
 
 Usage: ``python benchmarks/validate.py [--subtasks 200] [--repeat 5]``.
@@ -130,7 +130,7 @@ def main() -> None:
         path = Path(folder) / "benchmark.yaml"
         path.write_text(operation(args.subtasks), encoding="utf-8")
 
-        command = [sys.executable, "-m", "r2op.check.validate", str(path), "--format", "concise"]
+        command = [sys.executable, "-m", "r2op.cli", "validate", str(path), "--format", "concise"]
         walls = []
         for _ in range(args.repeat):
             start = time.perf_counter()

@@ -97,6 +97,60 @@ def validate(
     _exit(ExitCode.INVALID if failed else ExitCode.OK)
 
 
+class CompiledFormat(enum.StrEnum):
+    """Output formats of ``r2op compile``."""
+
+    yaml = "yaml"
+    json = "json"
+    table = "table"
+
+
+@app.command("compile")
+def compile_(
+    file: Annotated[Path, typer.Argument(help="The operation file.", show_default=False)],
+    out: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Write the compiled operation here.")
+    ] = None,
+    output: Annotated[
+        CompiledFormat | None,
+        typer.Option("--format", help="yaml or json (default: table on a terminal, else yaml)."),
+    ] = None,
+    allow_outside: Annotated[
+        bool, typer.Option(help="Allow scene files outside the operation's folder.")
+    ] = False,
+) -> None:
+    """Sort each subtask's constraints into ordered stacks: the planner's input."""
+    from r2op.check.render import render
+    from r2op.compile.compiler import compile_file
+    from r2op.compile.output import render_compiled, to_json, to_yaml
+
+    if not file.is_file():
+        errors.print(f"[bold red]error:[/] no such file: {file}")
+        _exit(ExitCode.USAGE)
+    result = compile_file(file, allow_outside=allow_outside)
+    if result.diagnostics and result.report is not None:
+        from r2op.check.validate import ValidationReport
+
+        shown = ValidationReport(
+            result.report.file, result.diagnostics, result.report.load, result.report.robot
+        )
+        render([shown], "full" if errors.is_terminal else "concise", errors)
+    if result.compiled is None:
+        _exit(ExitCode.INVALID)
+    chosen = output or (
+        CompiledFormat.table if console.is_terminal and out is None else CompiledFormat.yaml
+    )
+    if chosen is CompiledFormat.table:
+        console.print(render_compiled(result.compiled))
+        return
+    text = to_json(result.compiled) if chosen is CompiledFormat.json else to_yaml(result.compiled)
+    if out is None:
+        console.file.write(text)
+    else:
+        out.write_text(text, encoding="utf-8")
+        errors.print(f"wrote {out}")
+
+
 @robot_app.command("show")
 def robot_show(robot: RobotArg) -> None:
     """Show a robot: link tree, groups, end effectors, poses, limits and counts."""

@@ -20,6 +20,7 @@ from r2op.check.context import Context
 from r2op.check.diagnostics import Diagnostic, Severity, Span
 from r2op.check.rules import INTERNAL, run_rules
 from r2op.check.rules import unknown_robot as _unknown_robot
+from r2op.compile.stacks import SubtaskConstraints
 from r2op.errors import RobotDescriptionError, RobotNotFound
 from r2op.robot.folder import RobotFolder
 from r2op.spec.load import LoadResult, load_operation
@@ -36,12 +37,15 @@ class ValidationReport:
         diagnostics: Every problem, from loading and from the rules, sorted.
         load: The loaded operation (its model is None when loading found errors).
         robot: The robot, when the operation loaded and its robot could be read.
+        stacks: The constraint analysis the rules ran on (one per subtask), when the robot
+            could be read; the compiler builds on it rather than analysing again.
     """
 
     file: str
     diagnostics: tuple[Diagnostic, ...]
     load: LoadResult
     robot: RobotFolder | None = None
+    stacks: tuple[SubtaskConstraints, ...] = ()
 
     @property
     def has_errors(self) -> bool:
@@ -114,13 +118,16 @@ def _validate(
     load = load_operation(path, allow_outside=allow_outside)
     diagnostics = list(load.diagnostics)
     robot: RobotFolder | None = None
+    stacks: tuple[SubtaskConstraints, ...] = ()
     if load.operation is not None:
         found = _read_robot(load, path.parent, cache)
         robot = found if isinstance(found, RobotFolder) else None
         ctx = Context(load, robot, found if isinstance(found, Diagnostic) else None)
         diagnostics += run_rules(ctx)
+        if robot is not None:
+            stacks = tuple(ctx.stacks()[0])
     unique = sorted(dict.fromkeys(diagnostics))
-    return ValidationReport(str(path), tuple(unique), load, robot)
+    return ValidationReport(str(path), tuple(unique), load, robot, stacks)
 
 
 def _internal(path: Path, error: Exception) -> ValidationReport:

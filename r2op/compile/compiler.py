@@ -1,0 +1,450 @@
+"""The compiler: a validated operation → per-subtask ordered constraint stacks.
+
+For every subtask it decides the root frame and the moving joints (:mod:`r2op.compile.root`),
+sorts the fixed links and path constraints into the *path stack* and those plus the goal
+constraints into the *goal stack* (:func:`r2op.compile.sort.sort_constraints`, the paper's
+Fig. 3), and records what the planner needs besides: the ACM in force, the attached objects,
+the workspace and the planner options. The constraints themselves come, already merged, from
+the analysis the validator ran (:mod:`r2op.compile.stacks`), so the two never disagree.
+
+The result is plain data (:meth:`CompiledOperation.to_data`) with a stable order, so that
+``r2op compile`` output is byte-identical across runs and machines and reads well in a diff.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from r2op.check.diagnostics import Diagnostic, Severity, Span
+from r2op.check.validate import ValidationReport, validate_file
+from r2op.compile.root import RootChoice, choose_root
+from r2op.compile.sort import WORLD, ConstraintOrder, frame_graph, sort_constraints
+from r2op.compile.stacks import ConstraintEntry, SubtaskConstraints, resolve_effector
+from r2op.robot.folder import RobotFolder
+from r2op.spec.models import (
+    DockAction,
+    GraspAction,
+    JointsGoal,
+    Operation,
+    PlannerOptions,
+    Pose,
+    PoseGoal,
+    Subtask,
+)
+
+UNGROUNDED = "C101"
+"""Diagnostic code: a motion subtask with nothing holding the robot."""
+
+CAPTURED = "captured at subtask start"
+"""How a ``current`` target (and every fixed link) appears in the output."""
+
+AcmRule = tuple[Literal["allow", "forbid"], str, str, str]
+"""(verdict, pattern, pattern, why): one change of the ACM, in the order applied."""
+
+
+@dataclass(frozen=True)
+class StackEntry:
+    """One level of a compiled constraint stack.
+
+    Attributes:
+        level: position in the stack, from 0 (solved first).
+        key: the sort key: D_fR of the frame for a global, D_R of the base for a relative
+            constraint (``None``: unreachable, sorted last).
+        entry: the merged constraint.
+    """
+
+    level: int
+    key: int | None
+    entry: ConstraintEntry
+
+    @property
+    def kind(self) -> Literal["global", "relative"]:
+        """``global`` (base is world or a free object) or ``relative``."""
+        return "relative" if self.entry.relative else "global"
+
+
+@dataclass(frozen=True)
+class WaypointStep:
+    """One goal of an expanded waypoint sequence."""
+
+    index: int
+    contact: bool
+    goal_stack: tuple[StackEntry, ...]
+
+
+@dataclass(frozen=True)
+class CompiledSubtask:
+    """Everything the planner and the runner need for one subtask.
+
+    Attributes:
+        index: position in ``subtasks:``, from 0.
+        name: the subtask's name.
+        kind: ``motion`` or ``action``.
+        root: the root frame and moving joints (``None`` for an action).
+        path_stack: fixed links and path constraints, sorted.
+        goal_stack: the path stack plus the goal constraints, sorted.
+        waypoints: a waypoint-set goal, one goal stack per waypoint.
+        joint_goal: joint targets [rad] of a joint-space or named-pose goal.
+        pose_goal: the named pose of a ``{pose: NAME}`` goal.
+        acm: every ACM change in force during this subtask, in the order applied.
+        attached: held object → the link holding it.
+        workspace: centre frame and size [m] of the planning workspace, if set.
+        planner: the planner options (defaults overridden by the subtask's).
+        action: the action, as written (``None`` for a motion).
+        span: where the subtask is written.
+    """
+
+    index: int
+    name: str
+    kind: Literal["motion", "action"]
+    root: RootChoice | None
+    path_stack: tuple[StackEntry, ...]
+    goal_stack: tuple[StackEntry, ...]
+    waypoints: tuple[WaypointStep, ...]
+    joint_goal: Mapping[str, float] | None
+    pose_goal: str | None
+    acm: tuple[AcmRule, ...]
+    attached: Mapping[str, str]
+    workspace: tuple[str, tuple[float, float, float]] | None
+    planner: Mapping[str, Any]
+    action: Mapping[str, Any] | None
+    span: Span | None
+
+
+@dataclass(frozen=True)
+class CompiledOperation:
+    """A compiled operation: one :class:`CompiledSubtask` per subtask, in order."""
+
+    name: str
+    file: str
+    robot: RobotFolder
+    operation: Operation
+    subtasks: tuple[CompiledSubtask, ...]
+
+    def subtask(self, name: str) -> CompiledSubtask:
+        """The compiled subtask called ``name`` (KeyError when absent)."""
+        for subtask in self.subtasks:
+            if subtask.name == name:
+                return subtask
+        raise KeyError(name)
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain, ordered data for YAML or JSON output (stable across runs and machines)."""
+        return {
+            "operation": self.name,
+            "file": self.file,
+            "robot": self.robot.name,
+            "subtasks": [_subtask_data(s) for s in self.subtasks],
+        }
+
+
+@dataclass(frozen=True)
+class CompileResult:
+    """What compiling found: the compiled operation (only without errors) and diagnostics."""
+
+    compiled: CompiledOperation | None
+    diagnostics: tuple[Diagnostic, ...]
+    report: ValidationReport | None = field(default=None, repr=False)
+
+    @property
+    def ok(self) -> bool:
+        """True when the operation compiled."""
+        return self.compiled is not None
+
+
+def compile_file(path: Path | str, *, allow_outside: bool = False) -> CompileResult:
+    """Validate and compile the operation file at ``path``."""
+    return compile_report(validate_file(path, allow_outside=allow_outside))
+
+
+def compile_report(report: ValidationReport) -> CompileResult:
+    """Compile an operation the validator has read and analysed.
+
+    Nothing is compiled when the report has errors; compiling may add its own (an
+    ungrounded motion subtask), reported through the same diagnostics.
+    """
+    load, robot = report.load, report.robot
+    if report.has_errors or load.operation is None or robot is None:
+        return CompileResult(None, report.diagnostics, report)
+    operation = load.operation
+    objects = load.objects()
+    diagnostics = list(report.diagnostics)
+    compiled: list[CompiledSubtask] = []
+    acm: list[AcmRule] = []
+    for stacks, subtask in zip(report.stacks, operation.subtasks, strict=True):
+        acm.extend(_acm_changes(subtask))
+        span = load.span_of(("subtasks", stacks.index))
+        if stacks.action:
+            compiled.append(_compile_action(operation, stacks, subtask, tuple(acm), span))
+            acm.extend(_action_allowances(robot, subtask))
+            continue
+        item = _compile_motion(operation, robot, objects, stacks, subtask, tuple(acm), span)
+        if item.root is not None and item.root.reason == "ungrounded":
+            diagnostics.append(
+                Diagnostic(
+                    UNGROUNDED,
+                    Severity.ERROR,
+                    f"subtask `{subtask.name}` moves the robot but nothing holds it: no fixed "
+                    f"link, and its goal is not on the upper body alone",
+                    span,
+                    "add the gripper that holds a handrail under `fixed:`, or declare the "
+                    "robot free-floating in its robot.yaml",
+                )
+            )
+        for step in item.waypoints:
+            if step.contact:
+                acm.extend(_waypoint_allowances(stacks, step.index))
+        compiled.append(item)
+    ordered = tuple(sorted(dict.fromkeys(diagnostics)))
+    if any(d.severity is Severity.ERROR for d in ordered):
+        return CompileResult(None, ordered, report)
+    result = CompiledOperation(operation.name, report.file, robot, operation, tuple(compiled))
+    return CompileResult(result, ordered, report)
+
+
+# --- one subtask ------------------------------------------------------------------------------
+
+
+def _compile_action(
+    operation: Operation,
+    stacks: SubtaskConstraints,
+    subtask: Subtask,
+    acm: tuple[AcmRule, ...],
+    span: Span | None,
+) -> CompiledSubtask:
+    assert subtask.action is not None
+    return CompiledSubtask(
+        index=stacks.index,
+        name=subtask.name,
+        kind="action",
+        root=None,
+        path_stack=(),
+        goal_stack=(),
+        waypoints=(),
+        joint_goal=None,
+        pose_goal=None,
+        acm=acm,
+        attached=dict(stacks.attachments),
+        workspace=_workspace(operation),
+        planner={},
+        action=subtask.action.model_dump(mode="json", exclude_none=True),
+        span=span,
+    )
+
+
+def _compile_motion(
+    operation: Operation,
+    robot: RobotFolder,
+    objects: Mapping[str, object],
+    stacks: SubtaskConstraints,
+    subtask: Subtask,
+    acm: tuple[AcmRule, ...],
+    span: Span | None,
+) -> CompiledSubtask:
+    attached = dict(stacks.attachments)
+    parents: dict[str, str | None] = {name: attached.get(name) for name in objects}
+    for name, obj in objects.items():
+        for frame in getattr(obj, "frames", {}):
+            parents[f"{name}/{frame}"] = name
+    graph = frame_graph(robot.graph, parents)
+
+    def link_of(frame: str) -> str | None:
+        """The robot link a frame moves with (for held objects, the holding link)."""
+        while frame not in robot.graph:
+            parent = parents.get(frame)
+            if parent is None:
+                return None
+            frame = parent
+        return frame
+
+    joint_goal, pose_goal = _joint_goal(robot, subtask)
+    goal_entries = [*stacks.goal, *(e for w in stacks.waypoint_goals for e in w.goal)]
+    moved = _links(link_of, [f for e in goal_entries for f in (e.frame, e.base)])
+    if joint_goal is not None:
+        moved += _joint_children(robot, joint_goal) if pose_goal is None else [robot.torso]
+    every = [*stacks.fixed, *stacks.path, *goal_entries]
+    constrained = _links(link_of, [f for e in every for f in (e.frame, e.base)])
+    held = _links(link_of, [e.frame for e in stacks.fixed])
+    root = choose_root(
+        robot.graph,
+        robot.torso,
+        moved=moved,
+        constrained=constrained,
+        held=held,
+        free_floating=robot.description.free_floating,
+    )
+    path = (*stacks.fixed, *stacks.path)
+    path_stack = _stack(graph, root.root, path)
+    goal_stack = _stack(graph, root.root, (*path, *stacks.goal)) if stacks.goal else path_stack
+    waypoints = tuple(
+        WaypointStep(w.index, w.contact, _stack(graph, root.root, (*path, *w.goal)))
+        for w in stacks.waypoint_goals
+    )
+    return CompiledSubtask(
+        index=stacks.index,
+        name=subtask.name,
+        kind="motion",
+        root=root,
+        path_stack=path_stack,
+        goal_stack=goal_stack,
+        waypoints=waypoints,
+        joint_goal=joint_goal,
+        pose_goal=pose_goal,
+        acm=acm,
+        attached=attached,
+        workspace=_workspace(operation),
+        planner=_planner(operation.defaults.planner, subtask.planner),
+        action=None,
+        span=span,
+    )
+
+
+def _stack(graph: Any, root: str, entries: Sequence[ConstraintEntry]) -> tuple[StackEntry, ...]:
+    order: ConstraintOrder[ConstraintEntry] = sort_constraints(graph, root, entries)
+    return tuple(
+        StackEntry(level, key, entry)
+        for level, (key, entry) in enumerate(zip(order.keys, order.constraints, strict=True))
+    )
+
+
+def _links(link_of: Any, frames: Iterable[str]) -> list[str]:
+    links: dict[str, None] = {}
+    for frame in frames:
+        if frame == WORLD:
+            continue
+        link = link_of(frame)
+        if link is not None:
+            links.setdefault(link, None)
+    return list(links)
+
+
+def _joint_goal(robot: RobotFolder, subtask: Subtask) -> tuple[dict[str, float] | None, str | None]:
+    goal = subtask.goal
+    if isinstance(goal, PoseGoal):
+        return dict(robot.description.poses[goal.pose]), goal.pose
+    if isinstance(goal, JointsGoal):
+        return dict(goal.joints), None
+    return None, None
+
+
+def _joint_children(robot: RobotFolder, joints: Mapping[str, float]) -> list[str]:
+    return [j.child for j in robot.tree.joints if j.name in joints]
+
+
+def _workspace(operation: Operation) -> tuple[str, tuple[float, float, float]] | None:
+    workspace = operation.defaults.workspace
+    if workspace is None:
+        return None
+    return workspace.center, tuple(workspace.size)  # type: ignore[return-value]
+
+
+def _planner(defaults: PlannerOptions, override: PlannerOptions | None) -> dict[str, Any]:
+    options = defaults.model_dump(exclude_none=True)
+    if override is not None:
+        options.update(override.model_dump(exclude_none=True))
+    return options
+
+
+# --- the ACM ----------------------------------------------------------------------------------
+
+
+def _acm_changes(subtask: Subtask) -> list[AcmRule]:
+    if subtask.acm is None:
+        return []
+    why = f"subtask {subtask.name}"
+    changes: list[AcmRule] = [("allow", a, b, why) for a, b in subtask.acm.allow]
+    changes += [("forbid", a, b, why) for a, b in subtask.acm.forbid]
+    return changes
+
+
+def _action_allowances(robot: RobotFolder, subtask: Subtask) -> list[AcmRule]:
+    """A grasp lets the holding effector touch its object; a dock, the gripper its handrail."""
+    action = subtask.action
+    if isinstance(action, GraspAction):
+        link, target, verb = action.grasp, action.object, "grasp"
+    elif isinstance(action, DockAction):
+        link, target, verb = action.dock, action.onto, "dock"
+    else:
+        return []
+    effector = resolve_effector(robot, link)
+    patterns = effector[1].links if effector is not None and effector[1].links else (link,)
+    why = f"{verb} in subtask {subtask.name}"
+    return [("allow", pattern, target, why) for pattern in patterns]
+
+
+def _waypoint_allowances(stacks: SubtaskConstraints, index: int) -> list[AcmRule]:
+    step = next(w for w in stacks.waypoint_goals if w.index == index)
+    why = f"contact waypoint {index} of subtask {stacks.name}"
+    return [("allow", link, obj, why) for link, obj in step.allow]
+
+
+# --- output -----------------------------------------------------------------------------------
+
+
+def _pose_data(pose: Pose) -> dict[str, Any]:
+    data: dict[str, Any] = {"xyz": list(pose.xyz)}
+    if pose.rpy is not None:
+        data["rpy"] = list(pose.rpy)
+    if pose.quat is not None:
+        data["quat"] = list(pose.quat)
+    return data
+
+
+def _entry_data(item: StackEntry) -> dict[str, Any]:
+    e = item.entry
+    data: dict[str, Any] = {
+        "level": item.level,
+        "kind": item.kind,
+        "origin": e.origin,
+        "name": e.name,
+        "frame": e.frame,
+        "relative_to": e.base,
+        "sort_key": item.key,
+        "target": CAPTURED if e.target == "current" else _pose_data(e.target),
+    }
+    if e.position is not None:
+        data["position"] = e.position.model_dump(mode="json", exclude_none=True)
+    if e.orientation is not None:
+        data["orientation"] = list(e.orientation)
+    data["source"] = _span_text(e.span)
+    return data
+
+
+def _span_text(span: Span | None) -> str | None:
+    return None if span is None else f"{span.file}:{span.line}:{span.column}"
+
+
+def _subtask_data(s: CompiledSubtask) -> dict[str, Any]:
+    data: dict[str, Any] = {"name": s.name, "index": s.index, "kind": s.kind}
+    if s.root is not None:
+        data["root"] = {"frame": s.root.root, "reason": s.root.reason}
+        data["moving_joints"] = list(s.root.joints)
+        data["floating_base"] = s.root.floating_base
+        data["path_stack"] = [_entry_data(e) for e in s.path_stack]
+        if s.waypoints:
+            data["waypoints"] = [
+                {
+                    "index": w.index,
+                    "contact": w.contact,
+                    "goal_stack": [_entry_data(e) for e in w.goal_stack],
+                }
+                for w in s.waypoints
+            ]
+        else:
+            data["goal_stack"] = [_entry_data(e) for e in s.goal_stack]
+        if s.joint_goal is not None:
+            data["joint_goal"] = dict(sorted(s.joint_goal.items()))
+        if s.pose_goal is not None:
+            data["pose_goal"] = s.pose_goal
+        data["planner"] = dict(sorted(s.planner.items()))
+    if s.action is not None:
+        data["action"] = dict(s.action)
+    data["attached"] = dict(sorted(s.attached.items()))
+    data["acm"] = [list(rule) for rule in s.acm]
+    if s.workspace is not None:
+        data["workspace"] = {"center": s.workspace[0], "size": list(s.workspace[1])}
+    data["source"] = _span_text(s.span)
+    return data

@@ -1,0 +1,125 @@
+"""Writing a compiled operation: YAML or JSON text, and a rich table view for a terminal.
+
+Both texts are deterministic: the data has a fixed key order, floats are written as Python's
+shortest round-trip representation, and infinite tolerances as ``.inf`` (YAML) or the string
+``"inf"`` (JSON, which has no infinity).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from typing import Any
+
+import yaml
+from rich import box
+from rich.console import Group, RenderableType
+from rich.table import Table
+from rich.text import Text
+
+from r2op.compile.compiler import CompiledOperation, CompiledSubtask, StackEntry
+
+
+class _Dumper(yaml.SafeDumper):
+    """Block style for mappings, flow style for lists of scalars."""
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:
+    flow = all(not isinstance(item, dict | list) for item in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+
+_Dumper.add_representer(list, _represent_list)
+
+
+def to_yaml(compiled: CompiledOperation) -> str:
+    """The compiled operation as YAML text."""
+    header = "# compiled by r2op: ordered constraint stacks, solved level by level\n"
+    body = yaml.dump(
+        compiled.to_data(), Dumper=_Dumper, sort_keys=False, width=100, allow_unicode=True
+    )
+    return header + body
+
+
+def _finite(value: Any) -> Any:
+    if isinstance(value, float) and math.isinf(value):
+        return "inf" if value > 0 else "-inf"
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_finite(v) for v in value]
+    return value
+
+
+def to_json(compiled: CompiledOperation) -> str:
+    """The compiled operation as JSON text."""
+    return json.dumps(_finite(compiled.to_data()), indent=2, ensure_ascii=False) + "\n"
+
+
+def _volume(entry: StackEntry) -> str:
+    e = entry.entry
+    parts = []
+    if e.position is not None:
+        ((kind, size),) = e.position.model_dump(mode="json", exclude_none=True).items()
+        if isinstance(size, dict):
+            size = "×".join(f"{v:g}" for v in size.values() if isinstance(v, float | int))
+        elif isinstance(size, list):
+            size = "×".join(f"{v:g}" for v in size)
+        parts.append(f"{kind} {size}")
+    if e.orientation is not None:
+        parts.append(
+            "rot " + " ".join("free" if math.isinf(t) else f"{t:.3g}" for t in e.orientation)
+        )
+    return ", ".join(parts) or "—"
+
+
+def _target(entry: StackEntry) -> str:
+    target = entry.entry.target
+    if target == "current":
+        return "current"
+    return " ".join(f"{v:+.2f}" for v in target.xyz)
+
+
+def _stack_table(title: str, stack: tuple[StackEntry, ...]) -> Table:
+    table = Table(title=title, title_justify="left", box=box.SIMPLE_HEAD, padding=(0, 1))
+    table.add_column("#", justify="right")
+    table.add_column("frame (G global, R relative)", no_wrap=True)
+    table.add_column("relative to", no_wrap=True)
+    table.add_column("bounds")
+    table.add_column("target")
+    for item in stack:
+        e = item.entry
+        kind = "R" if e.relative else "G"
+        label = f"{kind} {e.frame}" + (f" [dim]({e.name or e.origin})[/]")
+        table.add_row(str(item.level), label, e.base, _volume(item), _target(item))
+    return table
+
+
+def _subtask_view(s: CompiledSubtask) -> RenderableType:
+    head = Text.assemble((f"{s.index + 1}. {s.name}", "bold"), f"  [{s.kind}]")
+    if s.root is None:
+        return Group(head, Text(f"   action: {s.action}"))
+    root = s.root
+    moving = f"{len(root.joints)} joints" + (" + floating base" if root.floating_base else "")
+    info = Text(f"   root {root.root} ({root.reason}); moves {moving}")
+    parts: list[RenderableType] = [head, info, _stack_table("   path stack", s.path_stack)]
+    if s.waypoints:
+        for step in s.waypoints:
+            contact = " (contact)" if step.contact else ""
+            parts.append(
+                _stack_table(f"   goal stack, waypoint {step.index}{contact}", step.goal_stack)
+            )
+    elif s.joint_goal is not None:
+        parts.append(Text(f"   joint goal: {s.pose_goal or f'{len(s.joint_goal)} joints'}"))
+    else:
+        parts.append(_stack_table("   goal stack", s.goal_stack))
+    return Group(*parts)
+
+
+def render_compiled(compiled: CompiledOperation) -> RenderableType:
+    """A terminal view: per subtask, the root, what moves, and the stacks as tables."""
+    title = Text(
+        f"{compiled.name}: {len(compiled.subtasks)} subtasks, robot {compiled.robot.name}",
+        style="bold",
+    )
+    return Group(title, *(_subtask_view(s) for s in compiled.subtasks))
