@@ -173,7 +173,7 @@ def compile_report(report: ValidationReport) -> CompileResult:
     objects = load.objects()
     diagnostics = list(report.diagnostics)
     compiled: list[CompiledSubtask] = []
-    acm: list[AcmRule] = []
+    acm: list[AcmRule] = _start_allowances(robot, operation)
     for stacks, subtask in zip(report.stacks, operation.subtasks, strict=True):
         acm.extend(_acm_changes(subtask))
         span = load.span_of(("subtasks", stacks.index))
@@ -373,6 +373,17 @@ def _action_allowances(robot: RobotFolder, subtask: Subtask) -> list[AcmRule]:
     patterns = effector[1].links if effector is not None and effector[1].links else (link,)
     why = f"{verb} in subtask {subtask.name}"
     return [("allow", pattern, target, why) for pattern in patterns]
+
+
+def _start_allowances(robot: RobotFolder, operation: Operation) -> list[AcmRule]:
+    """``start.attach`` puts a gripper on an object: they may touch until a subtask forbids it."""
+    attach = operation.start.attach
+    if attach is None:
+        return []
+    target = attach.to.partition("/")[0]
+    effector = resolve_effector(robot, attach.link)
+    patterns = effector[1].links if effector is not None and effector[1].links else (attach.link,)
+    return [("allow", pattern, target, "start attach") for pattern in patterns]
 
 
 def _waypoint_allowances(stacks: SubtaskConstraints, index: int) -> list[AcmRule]:

@@ -91,6 +91,8 @@ subtasks:
     time_limit: 5.0
   attached: {}
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   workspace:
     center: r2/waist_center
@@ -104,6 +106,8 @@ subtasks:
     onto: handrail_2
   attached: {}
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   workspace:
     center: r2/waist_center
@@ -258,6 +262,8 @@ subtasks:
     time_limit: 10.0
   attached: {}
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
@@ -273,6 +279,8 @@ subtasks:
     command: close
   attached: {}
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
@@ -291,6 +299,8 @@ subtasks:
     object: ctb
   attached: {}
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
@@ -422,6 +432,8 @@ subtasks:
   attached:
     ctb: r2/right_palm
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
@@ -447,6 +459,8 @@ subtasks:
   attached:
     ctb: r2/right_palm
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
@@ -560,6 +574,8 @@ subtasks:
     time_limit: 10.0
   attached: {}
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
@@ -644,6 +660,8 @@ subtasks:
     time_limit: 10.0
   attached: {}
   acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]

@@ -74,7 +74,9 @@ subtasks:
     source: tests/corpus/valid/upper_body_reach.yaml:19:12
   planner: {}
   attached: {}
-  acm: []
+  acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   source: tests/corpus/valid/upper_body_reach.yaml:17:5
 - name: back-to-ready
   index: 1
@@ -164,7 +166,9 @@ subtasks:
   pose_goal: ready
   planner: {}
   attached: {}
-  acm: []
+  acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   source: tests/corpus/valid/upper_body_reach.yaml:26:5
 - name: open-right-gripper
   index: 2
@@ -173,5 +177,7 @@ subtasks:
     gripper: r2/right_leg/gripper
     command: open
   attached: {}
-  acm: []
+  acm:
+  - [allow, r2/left_leg_foot, handrail_1, start attach]
+  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   source: tests/corpus/valid/upper_body_reach.yaml:30:5

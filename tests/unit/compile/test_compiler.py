@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import subprocess
+import sys
 import textwrap
 from pathlib import Path
 
@@ -53,7 +54,7 @@ def test_output_is_byte_identical_across_processes() -> None:
     )
     runs = [
         subprocess.run(
-            ["python", "-c", script],
+            [sys.executable, "-c", script],
             capture_output=True,
             text=True,
             check=True,
