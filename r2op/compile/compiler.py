@@ -178,8 +178,8 @@ def compile_report(report: ValidationReport) -> CompileResult:
         acm.extend(_acm_changes(subtask))
         span = load.span_of(("subtasks", stacks.index))
         if stacks.action:
+            acm.extend(_action_allowances(robot, subtask))  # the contact the action makes
             compiled.append(_compile_action(operation, stacks, subtask, tuple(acm), span))
-            acm.extend(_action_allowances(robot, subtask))
             continue
         item = _compile_motion(operation, robot, objects, stacks, subtask, tuple(acm), span)
         if item.root is not None and item.root.reason == "ungrounded":

@@ -4,8 +4,10 @@ The root frame is the frame a subtask's motion is planned from (Baker et al., Se
 constrained frame becomes the root frame of the kinematic tree"):
 
 * When every frame a goal moves lies strictly inside the torso's subtree (hands, arms), the
-  torso roots the motion: only the joints between it and those frames move, so whatever holds
-  the robot (fixed grippers, and the path constraints on the lower body) stays as it was.
+  torso roots the motion: only the joints between it and the constrained frames of the upper
+  body move (the goal's, and those a relative constraint such as a bimanual hold ties to
+  them), so whatever holds the robot (fixed grippers, and the path constraints on the lower
+  body) stays as it was.
 * Otherwise the root is the tightly held frame (normally a fixed gripper) nearest the torso,
   and every joint on the paths from it to the constrained frames moves, together with the
   floating base (which follows from the root being held).
@@ -63,7 +65,8 @@ def choose_root(
     """
     upper = set(graph.subtree(torso)) - {torso}
     if moved and all(frame in upper for frame in moved):
-        return RootChoice(torso, "upper-body", _joints_towards(graph, torso, moved), False)
+        targets = [*moved, *(f for f in constrained if f in upper)]
+        return RootChoice(torso, "upper-body", _joints_towards(graph, torso, targets), False)
     if held:
         distance = graph.distances(torso)
         root = min(held, key=lambda frame: (distance.get(frame, 1 << 30), held.index(frame)))

@@ -109,6 +109,8 @@ subtasks:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
   - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
+  - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
+  - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
   workspace:
     center: r2/waist_center
     size: [3.0, 3.0, 3.0]
@@ -307,6 +309,12 @@ subtasks:
   - [allow, r2/right_index_*, ctb, contact waypoint 1 of subtask grab-strap]
   - [allow, r2/right_middle_*, ctb, contact waypoint 1 of subtask grab-strap]
   - [allow, r2/right_thumb_*, ctb, contact waypoint 1 of subtask grab-strap]
+  - [allow, r2/right_palm, ctb, grasp in subtask take-ctb]
+  - [allow, r2/right_thumb_*, ctb, grasp in subtask take-ctb]
+  - [allow, r2/right_index_*, ctb, grasp in subtask take-ctb]
+  - [allow, r2/right_middle_*, ctb, grasp in subtask take-ctb]
+  - [allow, r2/right_ring_*, ctb, grasp in subtask take-ctb]
+  - [allow, r2/right_little_*, ctb, grasp in subtask take-ctb]
   workspace:
     center: r2/waist_center
     size: [3.0, 3.0, 3.0]

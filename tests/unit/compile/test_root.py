@@ -29,6 +29,18 @@ def test_a_hand_goal_is_rooted_at_the_torso_and_moves_only_that_arm(r2: RobotFol
     assert choice.joints == r2.groups["right_arm"]
 
 
+def test_a_bimanual_hold_moves_both_arms_from_the_torso(r2: RobotFolder) -> None:
+    choice = choose_root(
+        r2.graph,
+        TORSO,
+        moved=["r2/right_palm"],
+        constrained=["r2/left_palm", "r2/right_palm", LEFT_FOOT],
+        held=[LEFT_FOOT],
+    )
+    assert choice.reason == "upper-body"
+    assert set(choice.joints) == set(r2.groups["arms"])
+
+
 def test_a_torso_goal_is_rooted_at_the_held_foot_and_moves_the_stance_leg(
     r2: RobotFolder,
 ) -> None:
