@@ -1,0 +1,598 @@
+"""The collision world: the robot's own geometry, scene objects and attached objects.
+
+Robot geometry comes from ``robot.yaml``'s ``collision:`` block: capsules and spheres in each
+link's frame, every radius padded by ``collision_margin``. Scene objects are plain data
+(:class:`SceneObject`, :class:`Shape` types) placed in the world frame; an attached object
+moves rigidly with a robot link. All of it goes into one pinocchio ``GeometryModel`` whose
+collision pairs are exactly the pairs the :class:`~r2op.robot.acm.AllowedCollisionMatrix`
+leaves enabled, checked through pinocchio's broad phase (a coal dynamic AABB tree).
+
+Poses are 4 × 4 homogeneous transforms ``T_a_b`` (frame b in frame a) in metres. Robot
+configurations ``q`` are :class:`~r2op.robot.model.Robot`'s (free-flyer base first).
+
+Pairs between two static (world) objects are never checked: they cannot change.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import coal
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+
+from r2op.errors import R2opError
+from r2op.robot.acm import AllowedCollisionMatrix
+from r2op.robot.description import CollisionShape
+from r2op.robot.model import Robot
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+
+
+class CollisionWorldError(R2opError):
+    """An inconsistent collision-world request (unknown or duplicate object, bad shape)."""
+
+
+def _pose(value: FloatArray | Sequence[Sequence[float]] | None) -> FloatArray:
+    """A read-only 4 × 4 float copy of ``value`` (identity for ``None``), checked rigid."""
+    matrix = np.eye(4) if value is None else np.array(value, dtype=float)
+    if matrix.shape != (4, 4) or not np.all(np.isfinite(matrix)):
+        raise CollisionWorldError(f"a pose must be a finite 4 × 4 matrix, got {matrix.shape}")
+    rotation = matrix[:3, :3]
+    if (
+        not np.allclose(rotation.T @ rotation, np.eye(3), atol=1e-6)
+        or not np.allclose(matrix[3], (0.0, 0.0, 0.0, 1.0))
+        or np.linalg.det(rotation) < 0.0
+    ):
+        raise CollisionWorldError("a pose must be a rigid transform (rotation, translation)")
+    matrix.setflags(write=False)
+    return matrix
+
+
+def _positive(name: str, value: float) -> None:
+    if not (np.isfinite(value) and value > 0.0):
+        raise CollisionWorldError(f"{name} must be positive and finite, got {value}")
+
+
+@dataclass(frozen=True, eq=False)
+class Box:
+    """A box of full side lengths ``size`` [m], centred on its frame.
+
+    Attributes:
+        size: side lengths along x, y, z [m].
+        pose: ``T_object_shape``, the shape frame in the object frame (identity if omitted).
+    """
+
+    size: tuple[float, float, float]
+    pose: FloatArray = field(default_factory=lambda: _pose(None))
+
+    def __post_init__(self) -> None:
+        for value in self.size:
+            _positive("box size", value)
+        object.__setattr__(self, "pose", _pose(self.pose))
+
+
+@dataclass(frozen=True, eq=False)
+class Sphere:
+    """A sphere of ``radius`` [m] about its frame origin.
+
+    Attributes:
+        radius: [m].
+        pose: ``T_object_shape`` (identity if omitted).
+    """
+
+    radius: float
+    pose: FloatArray = field(default_factory=lambda: _pose(None))
+
+    def __post_init__(self) -> None:
+        _positive("sphere radius", self.radius)
+        object.__setattr__(self, "pose", _pose(self.pose))
+
+
+@dataclass(frozen=True, eq=False)
+class Cylinder:
+    """A cylinder along its frame's z axis, centred on the origin.
+
+    Attributes:
+        radius: [m].
+        length: full length along z [m].
+        pose: ``T_object_shape`` (identity if omitted).
+    """
+
+    radius: float
+    length: float
+    pose: FloatArray = field(default_factory=lambda: _pose(None))
+
+    def __post_init__(self) -> None:
+        _positive("cylinder radius", self.radius)
+        _positive("cylinder length", self.length)
+        object.__setattr__(self, "pose", _pose(self.pose))
+
+
+@dataclass(frozen=True, eq=False)
+class Capsule:
+    """A capsule: points within ``radius`` of a segment of ``length`` along z, centred.
+
+    Attributes:
+        radius: [m].
+        length: length of the core segment (without the end caps) [m].
+        pose: ``T_object_shape`` (identity if omitted).
+    """
+
+    radius: float
+    length: float
+    pose: FloatArray = field(default_factory=lambda: _pose(None))
+
+    def __post_init__(self) -> None:
+        _positive("capsule radius", self.radius)
+        if not (np.isfinite(self.length) and self.length >= 0.0):
+            raise CollisionWorldError(f"capsule length must be ≥ 0, got {self.length}")
+        object.__setattr__(self, "pose", _pose(self.pose))
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    """A triangle mesh (its surface, not its volume: a body fully inside it is not a contact).
+
+    Attributes:
+        vertices: n × 3 vertex positions in the shape frame [m].
+        triangles: m × 3 vertex indices.
+        pose: ``T_object_shape`` (identity if omitted).
+    """
+
+    vertices: FloatArray
+    triangles: IntArray
+    pose: FloatArray = field(default_factory=lambda: _pose(None))
+
+    def __post_init__(self) -> None:
+        vertices = np.array(self.vertices, dtype=float)
+        triangles = np.array(self.triangles, dtype=np.int64)
+        if vertices.ndim != 2 or vertices.shape[1] != 3 or len(vertices) < 3:
+            raise CollisionWorldError(f"mesh vertices must be n × 3, got {vertices.shape}")
+        if triangles.ndim != 2 or triangles.shape[1] != 3 or len(triangles) < 1:
+            raise CollisionWorldError(f"mesh triangles must be m × 3, got {triangles.shape}")
+        if triangles.min() < 0 or triangles.max() >= len(vertices):
+            raise CollisionWorldError("mesh triangle indices out of range")
+        vertices.setflags(write=False)
+        triangles.setflags(write=False)
+        object.__setattr__(self, "vertices", vertices)
+        object.__setattr__(self, "triangles", triangles)
+        object.__setattr__(self, "pose", _pose(self.pose))
+
+    @classmethod
+    def from_file(
+        cls,
+        path: Path | str,
+        scale: float | tuple[float, float, float] = 1.0,
+        pose: FloatArray | None = None,
+    ) -> Mesh:
+        """Load a mesh file (STL; also OBJ, DAE and others coal's assimp loader reads).
+
+        Args:
+            path: the file.
+            scale: factor(s) applied to the file's coordinates (e.g. 0.001 for millimetres).
+            pose: ``T_object_shape``.
+
+        Raises:
+            CollisionWorldError: the file is missing or unreadable.
+        """
+        path = Path(path)
+        if not path.is_file():
+            raise CollisionWorldError(f"mesh file {path} does not exist")
+        factors = np.broadcast_to(np.asarray(scale, dtype=float), (3,)).copy()
+        try:
+            bvh = coal.MeshLoader().load(str(path), factors)
+        except (RuntimeError, ValueError) as error:
+            raise CollisionWorldError(f"cannot load mesh {path}: {error}") from error
+        vertices = np.array(bvh.vertices(), dtype=float)
+        triangles = np.array(
+            [[t[0], t[1], t[2]] for t in (bvh.tri_indices(i) for i in range(bvh.num_tris))],
+            dtype=np.int64,
+        )
+        return cls(vertices, triangles, _pose(pose))
+
+
+Shape = Box | Sphere | Cylinder | Capsule | Mesh
+
+
+@dataclass(frozen=True, eq=False)
+class SceneObject:
+    """A rigid scene object: named shapes at a world pose.
+
+    Attributes:
+        name: unique among objects and robot links.
+        pose: ``T_world_object`` (identity if omitted).
+        shapes: the shapes, each at its pose in the object frame.
+    """
+
+    name: str
+    pose: FloatArray = field(default_factory=lambda: _pose(None))
+    shapes: tuple[Shape, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not self.name:
+            raise CollisionWorldError("a scene object needs a name")
+        if not self.shapes:
+            raise CollisionWorldError(f"scene object {self.name} has no shapes")
+        object.__setattr__(self, "pose", _pose(self.pose))
+        object.__setattr__(self, "shapes", tuple(self.shapes))
+
+    def moved(self, pose: FloatArray) -> SceneObject:
+        """The same object at world pose ``pose``."""
+        return dataclasses.replace(self, pose=_pose(pose))
+
+
+@dataclass(frozen=True, slots=True)
+class Contact:
+    """Two bodies in contact.
+
+    Attributes:
+        a: first body (link or object name).
+        b: second body.
+        depth: penetration depth [m] (> 0; the largest over the bodies' primitive pairs).
+    """
+
+    a: str
+    b: str
+    depth: float
+
+
+@dataclass(frozen=True, slots=True)
+class Clearance:
+    """The closest pair of checked bodies.
+
+    Attributes:
+        a: first body.
+        b: second body.
+        distance: signed distance [m] (negative when they penetrate).
+    """
+
+    a: str
+    b: str
+    distance: float
+
+
+@dataclass(frozen=True, slots=True)
+class _Attachment:
+    link: str
+    object_in_link: FloatArray
+    touch_links: tuple[str, ...]
+
+
+def _rotation_z_to(axis: FloatArray) -> FloatArray:
+    """A rotation taking the z axis onto unit vector ``axis``."""
+    z = np.array([0.0, 0.0, 1.0])
+    c = float(z @ axis)
+    if c > 1.0 - 1e-12:
+        return np.eye(3)
+    if c < -1.0 + 1e-12:
+        return np.diag([1.0, -1.0, -1.0])
+    rotation: FloatArray = pin.Quaternion.FromTwoVectors(z, axis).matrix()
+    return rotation
+
+
+def _robot_primitive(
+    shape: CollisionShape, margin: float
+) -> tuple[coal.CollisionGeometry, pin.SE3]:
+    """Coal geometry and its placement in the link frame for one robot.yaml primitive."""
+    if shape.sphere is not None:
+        centre = np.array(shape.sphere.center, dtype=float)
+        return coal.Sphere(shape.sphere.radius + margin), pin.SE3(np.eye(3), centre)
+    assert shape.capsule is not None
+    a = np.array(shape.capsule.a, dtype=float)
+    b = np.array(shape.capsule.b, dtype=float)
+    radius = shape.capsule.radius + margin
+    length = float(np.linalg.norm(b - a))
+    if length < 1e-9:
+        return coal.Sphere(radius), pin.SE3(np.eye(3), a)
+    rotation = _rotation_z_to((b - a) / length)
+    return coal.Capsule(radius, length), pin.SE3(rotation, (a + b) / 2.0)
+
+
+def _coal_shape(shape: Shape) -> coal.CollisionGeometry:
+    if isinstance(shape, Box):
+        return coal.Box(*shape.size)
+    if isinstance(shape, Sphere):
+        return coal.Sphere(shape.radius)
+    if isinstance(shape, Cylinder):
+        return coal.Cylinder(shape.radius, shape.length)
+    if isinstance(shape, Capsule):
+        if shape.length == 0.0:
+            return coal.Sphere(shape.radius)
+        return coal.Capsule(shape.radius, shape.length)
+    bvh = coal.BVHModelOBBRSS()
+    bvh.beginModel(len(shape.triangles), len(shape.vertices))
+    bvh.addVertices(np.ascontiguousarray(shape.vertices))
+    bvh.addTriangles(np.ascontiguousarray(shape.triangles))
+    bvh.endModel()
+    return bvh
+
+
+def _se3(matrix: FloatArray) -> pin.SE3:
+    return pin.SE3(np.array(matrix[:3, :3]), np.array(matrix[:3, 3]))
+
+
+class CollisionWorld:
+    """The robot, scene objects and attached objects, checked pairwise through an ACM.
+
+    The world is mutable (objects can be added, attached, detached and the ACM replaced);
+    each change rebuilds the geometry model and broad phase (a few ms), so do them between
+    queries, not inside a planner's inner loop. Queries are not thread-safe: use one world
+    per thread.
+
+    Args:
+        robot: the robot, whose ``robot.yaml`` gives its collision geometry.
+        objects: scene objects in the world.
+        acm: the allowed collision matrix (the robot's disabled pairs by default).
+        broad_phase: check through a dynamic AABB tree (True) or test every enabled pair.
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        objects: Iterable[SceneObject] = (),
+        acm: AllowedCollisionMatrix | None = None,
+        *,
+        broad_phase: bool = True,
+    ) -> None:
+        self.robot = robot
+        self._model = robot.model
+        self._data = robot.model.createData()
+        self._kin_data = robot.model.createData()
+        self._broad_phase = broad_phase
+        self._acm = acm or AllowedCollisionMatrix.from_pairs(robot.description.disabled_collisions)
+        self._links: tuple[str, ...] = tuple(robot.description.collision)
+        self._robot_parts = self._robot_geometry()
+        self._objects: dict[str, SceneObject] = {}
+        self._attached: dict[str, _Attachment] = {}
+        for obj in objects:
+            self._add(obj)
+        self._rebuild()
+
+    # ---------------------------------------------------------------- building
+
+    def _robot_geometry(self) -> list[tuple[str, int, int, pin.SE3, coal.CollisionGeometry]]:
+        margin = self.robot.description.collision_margin
+        parts = []
+        for link, shapes in self.robot.description.collision.items():
+            frame_id = self.robot.frame_id(link)
+            frame = self._model.frames[frame_id]
+            for shape in shapes:
+                geometry, shape_in_link = _robot_primitive(shape, margin)
+                parts.append(
+                    (link, frame.parentJoint, frame_id, frame.placement * shape_in_link, geometry)
+                )
+        return parts
+
+    def _add(self, obj: SceneObject) -> None:
+        if obj.name in self._objects:
+            raise CollisionWorldError(f"scene object {obj.name} already exists")
+        if obj.name in self.robot.frame_names:
+            raise CollisionWorldError(f"scene object {obj.name} has the name of a robot link")
+        self._objects[obj.name] = obj
+
+    def _rebuild(self) -> None:
+        geom_model = pin.GeometryModel()
+        owners: list[str] = []
+        static: list[bool] = []
+        for k, (link, joint, frame_id, placement, geometry) in enumerate(self._robot_parts):
+            geom_model.addGeometryObject(
+                pin.GeometryObject(f"{link}#{k}", joint, frame_id, placement, geometry)
+            )
+            owners.append(link)
+            static.append(False)
+        for obj in self._objects.values():
+            attachment = self._attached.get(obj.name)
+            if attachment is None:
+                joint, frame_id, base = 0, 0, obj.pose
+            else:
+                frame_id = self.robot.frame_id(attachment.link)
+                frame = self._model.frames[frame_id]
+                joint = frame.parentJoint
+                base = frame.placement.homogeneous @ attachment.object_in_link
+            for k, shape in enumerate(obj.shapes):
+                geom_model.addGeometryObject(
+                    pin.GeometryObject(
+                        f"{obj.name}#{k}",
+                        joint,
+                        frame_id,
+                        _se3(base @ shape.pose),
+                        _coal_shape(shape),
+                    )
+                )
+                owners.append(obj.name)
+                static.append(attachment is None)
+        bodies = list(dict.fromkeys(owners))
+        body_index = {name: i for i, name in enumerate(bodies)}
+        allowed = self._effective_acm().matrix(bodies)
+        owner_ids = np.array([body_index[o] for o in owners], dtype=np.int64)
+        is_static = np.array(static, dtype=bool)
+        n = len(owners)
+        first, second = np.triu_indices(n, k=1)
+        keep = (owner_ids[first] != owner_ids[second]) & ~(is_static[first] & is_static[second])
+        keep &= ~allowed[owner_ids[first], owner_ids[second]]
+        active = np.zeros((n, n), dtype=bool)
+        active[first[keep], second[keep]] = True
+        geom_model.setCollisionPairs(active, True)
+        geom_data = geom_model.createData()
+        # A second data set for diagnostics, with contact (penetration) computation on.
+        diag_data = geom_model.createData()
+        for request in diag_data.collisionRequests:
+            request.enable_contact = True
+        # The manager holds raw pointers to geom_model/geom_data: keep them alive with it.
+        self._geom_model = geom_model
+        self._geom_data = geom_data
+        self._diag_data = diag_data
+        self._owners = owners
+        self._manager = (
+            pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(
+                self._model, geom_model, geom_data
+            )
+            if self._broad_phase
+            else None
+        )
+
+    def _effective_acm(self) -> AllowedCollisionMatrix:
+        acm = self._acm
+        for name, attachment in self._attached.items():
+            acm = acm.allow(name, attachment.link)
+            for pattern in attachment.touch_links:
+                acm = acm.allow(name, pattern)
+        return acm
+
+    # ---------------------------------------------------------------- scene editing
+
+    @property
+    def acm(self) -> AllowedCollisionMatrix:
+        """The allowed collision matrix in use (without the attached objects' touch links)."""
+        return self._acm
+
+    def set_acm(self, acm: AllowedCollisionMatrix) -> None:
+        """Use ``acm`` from now on."""
+        self._acm = acm
+        self._rebuild()
+
+    @property
+    def links(self) -> tuple[str, ...]:
+        """The robot links that have collision geometry."""
+        return self._links
+
+    @property
+    def objects(self) -> Mapping[str, SceneObject]:
+        """Scene objects by name (an attached object's pose is the one it had when attached)."""
+        return dict(self._objects)
+
+    @property
+    def attached(self) -> dict[str, str]:
+        """Attached object names and the links that carry them."""
+        return {name: a.link for name, a in self._attached.items()}
+
+    @property
+    def body_names(self) -> tuple[str, ...]:
+        """Every body the ACM can name: links with geometry, then objects."""
+        return (*self._links, *self._objects)
+
+    @property
+    def pair_count(self) -> int:
+        """Number of primitive pairs checked (those the ACM leaves enabled)."""
+        return len(self._geom_model.collisionPairs)
+
+    def add_object(self, obj: SceneObject) -> None:
+        """Add a scene object at its world pose."""
+        self._add(obj)
+        self._rebuild()
+
+    def remove_object(self, name: str) -> None:
+        """Remove scene object ``name`` (attached or not)."""
+        self._require(name)
+        del self._objects[name]
+        self._attached.pop(name, None)
+        self._rebuild()
+
+    def attach(self, name: str, link: str, q: FloatArray, touch_links: Sequence[str] = ()) -> None:
+        """Attach object ``name`` to ``link``, keeping its pose relative to the link at ``q``.
+
+        The object may touch ``link`` and any link matching a ``touch_links`` pattern (the
+        fingers holding it, say); everything else is checked against it as it moves.
+
+        Raises:
+            CollisionWorldError: unknown object, or already attached.
+            FrameNotFound: ``link`` is not a robot link.
+        """
+        obj = self._require(name)
+        if name in self._attached:
+            raise CollisionWorldError(f"{name} is already attached to {self._attached[name].link}")
+        link_in_world = self._link_pose(link, q)
+        object_in_link = np.linalg.inv(link_in_world) @ obj.pose
+        self._attached[name] = _Attachment(link, object_in_link, tuple(touch_links))
+        self._rebuild()
+
+    def detach(self, name: str, q: FloatArray) -> None:
+        """Leave attached object ``name`` in the world where its link holds it at ``q``."""
+        self._require(name)
+        attachment = self._attached.pop(name, None)
+        if attachment is None:
+            raise CollisionWorldError(f"{name} is not attached")
+        object_in_world = self._link_pose(attachment.link, q) @ attachment.object_in_link
+        self._objects[name] = self._objects[name].moved(object_in_world)
+        self._rebuild()
+
+    def object_pose(self, name: str, q: FloatArray) -> FloatArray:
+        """``T_world_object`` of object ``name`` at configuration ``q`` [m]."""
+        obj = self._require(name)
+        attachment = self._attached.get(name)
+        if attachment is None:
+            return np.array(obj.pose)
+        pose: FloatArray = self._link_pose(attachment.link, q) @ attachment.object_in_link
+        return pose
+
+    def _require(self, name: str) -> SceneObject:
+        try:
+            return self._objects[name]
+        except KeyError:
+            known = ", ".join(sorted(self._objects)) or "none"
+            raise CollisionWorldError(f"no scene object {name}; objects: {known}") from None
+
+    def _link_pose(self, link: str, q: FloatArray) -> FloatArray:
+        frame_id = self.robot.frame_id(link)
+        pin.framesForwardKinematics(self._model, self._kin_data, np.asarray(q, dtype=float))
+        pose: FloatArray = np.array(self._kin_data.oMf[frame_id].homogeneous)
+        return pose
+
+    # ---------------------------------------------------------------- queries
+
+    def in_collision(self, q: FloatArray) -> bool:
+        """True when any pair the ACM leaves enabled is in contact at configuration ``q``."""
+        if self._manager is not None:
+            return bool(pin.computeCollisions(self._model, self._data, self._manager, q, True))
+        return bool(
+            pin.computeCollisions(
+                self._model, self._data, self._geom_model, self._geom_data, q, True
+            )
+        )
+
+    def contacts(self, q: FloatArray) -> list[Contact]:
+        """Every pair of bodies in contact at ``q``, deepest first (for diagnostics).
+
+        Tests every enabled pair (no early exit), so it is slower than :meth:`in_collision`.
+        """
+        pin.computeCollisions(self._model, self._data, self._geom_model, self._diag_data, q, False)
+        deepest: dict[tuple[str, str], float] = {}
+        for k, pair in enumerate(self._geom_model.collisionPairs):
+            result = self._diag_data.collisionResults[k]
+            if not result.isCollision():
+                continue
+            depth = (
+                -float(result.getContact(0).penetration_depth) if result.numContacts() > 0 else 0.0
+            )
+            a, b = self._owners[pair.first], self._owners[pair.second]
+            key = (a, b) if a <= b else (b, a)
+            deepest[key] = max(deepest.get(key, 0.0), depth)
+        contacts = [Contact(a, b, depth) for (a, b), depth in deepest.items()]
+        contacts.sort(key=lambda c: (-c.depth, c.a, c.b))
+        return contacts
+
+    def min_clearance(self, q: FloatArray) -> Clearance | None:
+        """The closest enabled pair of bodies at ``q`` (``None`` when no pair is checked)."""
+        if not len(self._geom_model.collisionPairs):
+            return None
+        pin.computeDistances(self._model, self._data, self._geom_model, self._diag_data, q)
+        best_k, best = -1, np.inf
+        for k, result in enumerate(self._diag_data.distanceResults):
+            if result.min_distance < best:
+                best_k, best = k, float(result.min_distance)
+        pair = self._geom_model.collisionPairs[best_k]
+        return Clearance(self._owners[pair.first], self._owners[pair.second], best)
+
+    def enabled_pairs(self) -> list[tuple[str, str]]:
+        """The body pairs checked, sorted, each once (``a < b``)."""
+        out = set()
+        for pair in self._geom_model.collisionPairs:
+            a, b = self._owners[pair.first], self._owners[pair.second]
+            out.add((a, b) if a <= b else (b, a))
+        return sorted(out)

@@ -1,0 +1,159 @@
+"""The disabled-pairs generator and the text-level rewrite of robot.yaml."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from r2op.robot.acm import AllowedCollisionMatrix
+from r2op.robot.collision import CollisionWorld
+from r2op.robot.description import DisabledPair, read_description
+from r2op.robot.disabled_pairs import (
+    _segment_distances,
+    adjacent_pairs,
+    contact_counts,
+    generate_disabled_pairs,
+    write_disabled_pairs,
+)
+from r2op.robot.model import BASE_NQ, Robot
+
+ROBOT_YAML = Path(__file__).resolve().parents[3] / "robots" / "r2c6" / "robot.yaml"
+
+
+@pytest.fixture(scope="module")
+def r2() -> Robot:
+    return Robot.load("r2c6")
+
+
+@pytest.fixture(scope="module")
+def pairs(r2: Robot) -> list[DisabledPair]:
+    return generate_disabled_pairs(r2, samples=300, seed=5)
+
+
+def test_adjacency_passes_through_links_without_geometry(r2: Robot) -> None:
+    adjacent = adjacent_pairs(r2)
+    assert ("r2/left_elbow", "r2/left_upper_arm") in adjacent
+    assert ("r2/left_elbow", "r2/left_lower_arm") in adjacent  # via r2/left_joint4_output
+    assert ("r2/left_lower_arm", "r2/left_palm") in adjacent  # via the two wrist links
+    assert ("r2/pelvis", "r2/waist_center") in adjacent  # via the base
+    assert ("r2/left_index_proximal", "r2/left_palm") in adjacent  # via index base and yaw
+    assert ("r2/left_elbow", "r2/left_palm") not in adjacent
+    assert ("r2/left_lower_arm", "r2/left_upper_arm") not in adjacent
+
+
+def test_generation_is_deterministic_sorted_and_complete(
+    r2: Robot, pairs: list[DisabledPair]
+) -> None:
+    assert pairs == generate_disabled_pairs(r2, samples=300, seed=5)
+    keys = [(p.a, p.b) for p in pairs]
+    assert keys == sorted(set(keys)) and all(a < b for a, b in keys)
+    reasons = {(p.a, p.b): p.reason for p in pairs}
+    assert reasons[("r2/left_lower_arm", "r2/left_palm")] == "adjacent"
+    assert reasons[("r2/left_lower_arm", "r2/left_upper_arm")] == "user"  # kept from robot.yaml
+    assert ("r2/left_hip_roll", "r2/waist_center") not in reasons  # they sometimes touch
+    assert {"adjacent", "never", "always", "user"} <= set(reasons.values())
+
+
+def test_links_that_never_move_relative_to_each_other_are_never_or_always(
+    r2: Robot, pairs: list[DisabledPair]
+) -> None:
+    hand = [
+        link
+        for link in r2.description.collision
+        if link.startswith("r2/left_")
+        and any(f in link for f in ("palm", "thumb", "index", "middle", "ring", "little"))
+    ]
+    reasons = {(p.a, p.b): p.reason for p in pairs}
+    for i, a in enumerate(sorted(hand)):
+        for b in sorted(hand)[i + 1 :]:
+            assert reasons.get((a, b)) in {"adjacent", "never", "always"}, (a, b)
+
+
+def test_other_seeds_give_other_samples(r2: Robot) -> None:
+    _, first = contact_counts(r2, samples=64, seed=1)
+    _, second = contact_counts(r2, samples=64, seed=2)
+    assert not np.array_equal(first, second)
+
+
+def test_the_vectorised_contact_test_agrees_with_coal(r2: Robot) -> None:
+    names, counts = contact_counts(r2, samples=40, seed=9)
+    world = CollisionWorld(r2, acm=AllowedCollisionMatrix())
+    rng = np.random.default_rng(9)
+    joints = rng.uniform(r2.lower, r2.upper, size=(40, r2.nv - 6))
+    expected: dict[tuple[str, str], int] = {}
+    q = r2.configuration()
+    for row in joints:
+        q[BASE_NQ:] = row
+        for contact in world.contacts(q):
+            key = (contact.a, contact.b) if contact.a < contact.b else (contact.b, contact.a)
+            expected[key] = expected.get(key, 0) + 1
+    got = {pair: int(n) for pair, n in zip(names, counts, strict=True) if n}
+    assert got == expected
+
+
+def test_segment_distances_match_dense_sampling() -> None:
+    rng = np.random.default_rng(0)
+    p1, q1, p2, q2 = (rng.normal(size=(200, 3)) for _ in range(4))
+    q1[:20] = p1[:20]  # points, not segments
+    q2[10:30] = p2[10:30]
+    exact = _segment_distances(p1, q1, p2, q2)
+    t = np.linspace(0.0, 1.0, 201)
+    a = p1[:, None] + (q1 - p1)[:, None] * t[None, :, None]
+    b = p2[:, None] + (q2 - p2)[:, None] * t[None, :, None]
+    dense = np.linalg.norm(a[:, :, None] - b[:, None], axis=-1).min(axis=(1, 2))
+    assert np.all(exact <= dense + 1e-12)
+    assert np.allclose(exact, dense, atol=1e-2)
+
+
+def test_rewriting_keeps_everything_but_the_block(tmp_path: Path) -> None:
+    path = tmp_path / "robot.yaml"
+    shutil.copy(ROBOT_YAML, path)
+    before = path.read_text(encoding="utf-8")
+    new = [
+        DisabledPair(a="r2/head", b="r2/pelvis", reason="never"),
+        DisabledPair(a="r2/left_palm", b="r2/left_thumb_proximal", reason="adjacent"),
+    ]
+    write_disabled_pairs(path, new, samples=123, seed=4)
+    after = path.read_text(encoding="utf-8")
+    head = before[: before.index("\ndisabled_collisions:")]
+    assert after.startswith(head)
+    assert "# Generated by `r2op robot gen-acm r2c6 --samples 123 --seed 4`." in after
+    assert read_description(path).disabled_collisions == tuple(new)
+    assert yaml.safe_load(after)["collision"] == yaml.safe_load(before)["collision"]
+
+
+def test_rewriting_a_block_in_the_middle_or_appending_one(tmp_path: Path) -> None:
+    path = tmp_path / "robot.yaml"
+    path.write_text(
+        "name: x  # a comment\n"
+        "disabled_collisions:\n  - [a, b, user]\n  # stale\n\n"
+        "# about poses\nposes: {}\n",
+        encoding="utf-8",
+    )
+    pair = DisabledPair(a="a b", b="c", reason="user")
+    write_disabled_pairs(path, [pair], samples=10, command="regen")
+    text = path.read_text(encoding="utf-8")
+    assert text.startswith("name: x  # a comment\ndisabled_collisions:\n  # Generated by `regen`.")
+    assert text.endswith('  - ["a b", c, user]\n\n# about poses\nposes: {}\n')
+    assert "stale" not in text
+    bare = tmp_path / "bare.yaml"
+    bare.write_text("name: y", encoding="utf-8")
+    write_disabled_pairs(bare, [pair], samples=10)
+    loaded = yaml.safe_load(bare.read_text(encoding="utf-8"))
+    assert loaded == {"name": "y", "disabled_collisions": [["a b", "c", "user"]]}
+
+
+@pytest.mark.slow
+def test_the_committed_pairs_are_what_the_generator_makes(r2: Robot) -> None:
+    header = next(
+        line
+        for line in ROBOT_YAML.read_text(encoding="utf-8").splitlines()
+        if "Generated by `r2op robot gen-acm" in line
+    )
+    samples = int(header.split("--samples ")[1].split()[0])
+    seed = int(header.split("--seed ")[1].split("`")[0])
+    assert generate_disabled_pairs(r2, samples, seed) == list(r2.description.disabled_collisions)
