@@ -1,0 +1,78 @@
+"""Projected interpolation, shortcutting and densification on the unit circle."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from r2op.plan.interpolate import connect, densify, distance, path_length, shortcut
+
+SCALES = np.array([0.02, 0.02])
+
+
+def _on_circle(x: np.ndarray) -> np.ndarray | None:
+    norm = float(np.linalg.norm(x))
+    return None if norm < 1e-9 else x / norm
+
+
+def _point(angle: float) -> np.ndarray:
+    return np.array([math.cos(angle), math.sin(angle)])
+
+
+def _free(x: np.ndarray) -> bool:
+    return True
+
+
+def test_distance_is_normalised() -> None:
+    assert distance(np.zeros(2), np.array([0.01, -0.04]), SCALES) == pytest.approx(2.0)
+
+
+def test_densify_meets_the_resolution_and_stays_on_the_circle() -> None:
+    path = [_point(0.0), _point(1.5), _point(2.5)]
+    result = densify(path, _on_circle, _free, SCALES)
+    assert result.success and result.failed_segment is None
+    points = np.asarray(result.points)
+    assert result.added == len(points) - 3
+    np.testing.assert_allclose(np.linalg.norm(points, axis=1), 1.0)
+    gaps = np.max(np.abs(np.diff(points, axis=0)) / SCALES, axis=1)
+    assert gaps.max() <= 1.0
+    assert gaps.max() > 0.4  # not absurdly dense
+    for original in path:  # the input waypoints are kept
+        assert np.min(np.linalg.norm(points - original, axis=1)) < 1e-12
+
+
+def test_densify_reports_the_segment_it_cannot_refine() -> None:
+    def valid(x: np.ndarray) -> bool:
+        return not (0.9 < math.atan2(x[1], x[0]) < 1.0)
+
+    result = densify([_point(0.0), _point(0.5), _point(1.5)], _on_circle, valid, SCALES)
+    assert not result.success and result.failed_segment == 1
+    assert len(result.points) >= 2  # the first segment was refined
+
+
+def test_connect_follows_the_manifold_and_fails_on_an_obstacle() -> None:
+    line = connect(_point(0.0), _point(1.0), _on_circle, _free, SCALES, step=2.0)
+    assert line is not None
+    np.testing.assert_allclose(np.linalg.norm(np.asarray(line), axis=1), 1.0)
+    np.testing.assert_array_equal(line[-1], _point(1.0))
+    blocked = connect(_point(0.0), _point(1.0), _on_circle, lambda x: x[1] < 0.5, SCALES, step=2.0)
+    assert blocked is None
+    assert connect(_point(0.0), _point(1.0), lambda x: None, _free, SCALES) is None
+
+
+def test_shortcut_removes_a_detour() -> None:
+    detour = [_point(a) for a in (0.0, 0.4, 0.2, 0.6, 0.3, 0.8)]
+    before = path_length(detour)
+    out, attempts = shortcut(detour, _on_circle, _free, SCALES, step=2.0, max_attempts=10)
+    assert attempts == 1  # the first try connects the ends
+    assert path_length(out) < before
+    assert path_length(out) == pytest.approx(0.8, rel=0.01)  # the arc, not the chord
+    np.testing.assert_array_equal(out[-1], detour[-1])
+
+
+def test_shortcut_keeps_the_path_when_blocked() -> None:
+    detour = [_point(a) for a in (0.0, 0.5, 1.0)]
+    out, attempts = shortcut(detour, _on_circle, lambda x: False, SCALES, step=2.0, max_attempts=5)
+    assert attempts == 1 and len(out) == 3

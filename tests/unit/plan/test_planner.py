@@ -1,0 +1,247 @@
+"""The subtask planner: planar3 mechanics (obstacle, limits, determinism) and R2 subtasks."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from benchmarks.planning import argos_step, carry, right_palm, tilted
+from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
+from r2op.plan.planner import PlannerOptions, PlanningProblem, PlanResult, plan
+from r2op.robot.kinematics import Kinematics
+from r2op.robot.model import BASE_NQ, Robot
+
+INF = np.inf
+LINKS = (0.5, 0.4, 0.3)
+BOX = (np.array([0.55, -0.15]), np.array([0.95, 0.35]))  # an obstacle in the arm's plane
+
+
+@pytest.fixture(scope="module")
+def planar3() -> Robot:
+    return Robot.load("planar3")
+
+
+@pytest.fixture(scope="module")
+def r2() -> Robot:
+    return Robot.load("r2c6")
+
+
+def _points(q: np.ndarray) -> np.ndarray:
+    """Points every 2.5 cm along planar3's links (world xy)."""
+    angle, origin, out = 0.0, np.zeros(2), []
+    for length, joint in zip(LINKS, q[BASE_NQ:], strict=True):
+        angle += joint
+        direction = np.array([np.cos(angle), np.sin(angle)])
+        out.append(origin + np.linspace(0, length, 13)[:, None] * direction)
+        origin = origin + length * direction
+    return np.vstack(out)
+
+
+def _free(q: np.ndarray) -> bool:
+    points = _points(q)
+    inside = np.all((points >= BOX[0]) & (points <= BOX[1]), axis=1)
+    return not bool(inside.any())
+
+
+def _planar_problem(robot: Robot, heading: bool = True) -> PlanningProblem:
+    """From below the box to above it, the tip heading held within 0.05 rad."""
+    start = robot.configuration({"joint1": -0.9, "joint2": 0.3, "joint3": 1.7})
+    goal_q = robot.configuration({"joint1": 1.2, "joint2": -1.0, "joint3": 0.9})
+    kin = Kinematics(robot)
+    kin.update(start)
+    hold = PoseConstraint(
+        "heading",
+        FrameRef("tip"),
+        FrameRef.world(),
+        kin.pose("tip"),
+        None,
+        np.array([INF, INF, 0.05]),
+    )
+    kin.update(goal_q)
+    goal = PoseConstraint(
+        "tip goal",
+        FrameRef("tip"),
+        FrameRef.world(),
+        kin.pose("tip"),
+        PositionVolume.of_box((0.02, 0.02, 0.02)),
+    )
+    path = (hold,) if heading else ()
+    return PlanningProblem(
+        robot=robot,
+        start=start,
+        joints=("joint1", "joint2", "joint3"),
+        floating_base=False,
+        path_globals=path,
+        goal_globals=(*path, goal),
+        is_valid=_free,
+        name="around the box",
+    )
+
+
+def _check_trajectory(problem: PlanningProblem, result: PlanResult, rate: float = 500.0) -> None:
+    """Every sample on the path stack (within the check tolerance), valid, within limits."""
+    assert result.status == "ok", result.message
+    trajectory = result.trajectory
+    assert trajectory is not None
+    robot = problem.robot
+    np.testing.assert_allclose(trajectory.q[0], problem.start, atol=1e-9)
+    np.testing.assert_allclose(np.diff(trajectory.times).max(), 1 / rate)
+    kin = Kinematics(robot)
+    stack = [*problem.path_globals, *problem.path_relatives]
+    from r2op.plan.constraints import violations
+
+    for q in trajectory.q:
+        assert robot.within_limits(q, 1e-9)
+        assert problem.is_valid is None or problem.is_valid(q)
+        kin.update(q)
+        for constraint in stack:
+            position, orientation = violations(kin, constraint)
+            assert position <= 1e-4 and orientation <= 1e-4, constraint.name
+    moving = [robot.joint_index(n) for n in problem.joints]
+    rates = np.abs(trajectory.joint_rates())
+    assert np.all(rates <= robot.velocity_limit * 1.001)
+    fixed = np.setdiff1d(np.arange(robot.nq - BASE_NQ), moving)
+    assert np.all(trajectory.q[:, BASE_NQ + fixed] == problem.start[BASE_NQ + fixed])
+    if not problem.floating_base:
+        assert np.all(trajectory.q[:, :BASE_NQ] == problem.start[:BASE_NQ])
+    assert result.stats.worst_position_violation <= 1e-4
+    assert result.stats.samples_checked >= len(trajectory)
+
+
+# ---------------------------------------------------------------------- planar3
+
+
+def test_plans_with_a_path_constraint(planar3: Robot) -> None:
+    problem = replace(_planar_problem(planar3), is_valid=None)
+    result = plan(problem, PlannerOptions(seed=1))
+    _check_trajectory(problem, result)  # the heading holds on every sample
+    headings = result.trajectory.q[:, BASE_NQ:].sum(axis=1)  # type: ignore[union-attr]
+    assert np.all(np.abs(headings - problem.start[BASE_NQ:].sum()) <= 0.05 + 1e-4)
+
+
+def test_plans_around_a_box(planar3: Robot) -> None:
+    problem = _planar_problem(planar3, heading=False)
+    assert _free(problem.start)
+    result = plan(problem, PlannerOptions(seed=1))
+    _check_trajectory(problem, result)
+    # the straight joint-space line hits the box: the path had to go around it
+    straight = np.linspace(problem.start, result.waypoints[-1], 50)
+    assert not all(_free(q) for q in straight)
+    gaps = np.max(np.abs(np.diff(result.waypoints[:, BASE_NQ:], axis=0)), axis=1)
+    assert gaps.max() <= 0.02 + 1e-12
+    acceleration = np.diff(result.trajectory.q[:, BASE_NQ:], 2, axis=0) * 500.0**2  # type: ignore[union-attr]
+    assert np.all(np.abs(acceleration) <= planar3.acceleration_limit * 1.05)
+    stats = result.stats
+    assert stats.goals >= 1 and stats.tree_states >= 2 and stats.projections > 0
+    assert stats.seconds_total >= stats.seconds_search > 0
+    assert stats.duration == pytest.approx(result.trajectory.duration)  # type: ignore[union-attr]
+
+
+def test_start_in_collision_and_unreachable_goals_are_data(planar3: Robot) -> None:
+    problem = _planar_problem(planar3, heading=False)
+    blocked = replace(problem, start=planar3.configuration({"joint1": 0.1}))
+    result = plan(blocked, PlannerOptions())
+    assert result.status == "start_invalid" and "collision" in (result.message or "")
+    assert result.trajectory is None and result.waypoints.shape == (0, planar3.nq)
+    target = np.eye(4)
+    target[0, 3] = 3.0  # the arm reaches 1.2 m
+    far = PoseConstraint(
+        "far away", FrameRef("tip"), FrameRef.world(), target, PositionVolume.of_sphere(0.01)
+    )
+    unreachable = replace(problem, goal_globals=(*problem.path_globals, far))
+    result = plan(unreachable, PlannerOptions(goal_attempts=4))
+    assert result.status == "no_goal"
+    assert result.detail["failed_levels"] == {"far away": 4}
+    assert "far away" in (result.message or "")
+
+
+def test_a_walled_goal_times_out(planar3: Robot) -> None:
+    problem = _planar_problem(planar3, heading=False)
+
+    def walled(q: np.ndarray) -> bool:  # joint1 may not cross 0.3 rad
+        return _free(q) and not (0.25 < q[BASE_NQ] < 0.35)
+
+    result = plan(replace(problem, is_valid=walled), PlannerOptions(time_limit=0.3))
+    assert result.status == "timeout" and result.detail["tree_states"] > 2
+
+
+def test_joint_goal_and_a_satisfied_goal(planar3: Robot) -> None:
+    problem = _planar_problem(planar3, heading=False)
+    joint_goal = replace(problem, goal_globals=(), joint_goal={"joint1": 1.2, "joint2": -1.0})
+    result = plan(joint_goal, PlannerOptions(seed=2))
+    _check_trajectory(joint_goal, result)
+    end = result.trajectory.q[-1]  # type: ignore[union-attr]
+    assert end[planar3.q_index("joint1")] == pytest.approx(1.2)
+    assert end[planar3.q_index("joint2")] == pytest.approx(-1.0)
+    here = replace(problem, goal_globals=problem.path_globals)
+    result = plan(here, PlannerOptions())
+    assert result.status == "ok" and len(result.waypoints) == 1
+    assert result.trajectory is not None and result.trajectory.duration == 0.0
+
+
+def digest(seed: int) -> str:
+    """Hash of the waypoints of the planar3 problem (for the determinism test)."""
+    problem = _planar_problem(Robot.load("planar3"), heading=False)
+    result = plan(problem, PlannerOptions(seed=seed))
+    assert result.status == "ok"
+    return hashlib.sha256(result.waypoints.tobytes()).hexdigest()
+
+
+@pytest.mark.slow
+def test_same_seed_same_plan_in_fresh_processes() -> None:
+    root = Path(__file__).resolve().parents[3]
+    code = (
+        "import runpy; m = runpy.run_path('tests/unit/plan/test_planner.py'); print(m['digest'](7))"
+    )
+    outputs = [
+        subprocess.run(
+            [sys.executable, "-c", code],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            env={**os.environ, "PYTHONPATH": str(root)},
+        ).stdout.strip()
+        for _ in range(2)
+    ]
+    assert outputs[0] == outputs[1] and len(outputs[0]) == 64
+
+
+# ---------------------------------------------------------------------- R2 subtasks
+
+
+@pytest.mark.parametrize("builder", [argos_step, right_palm, carry])
+def test_r2_subtasks(r2: Robot, builder: object) -> None:
+    problem = builder(r2)  # type: ignore[operator]
+    result = plan(problem, PlannerOptions(seed=3))
+    _check_trajectory(problem, result)
+    kin = Kinematics(r2)
+    kin.update(result.trajectory.q[-1])  # type: ignore[union-attr]
+    from r2op.plan.constraints import is_satisfied
+
+    for constraint in (*problem.goal_globals, *problem.goal_relatives):
+        assert is_satisfied(kin, constraint, 1e-4), constraint.name
+
+
+def test_r2_tilted_argos_start_is_invalid(r2: Robot) -> None:
+    problem = tilted(argos_step(r2), 0.02)
+    result = plan(problem, PlannerOptions())
+    assert result.status == "start_invalid"
+    assert result.message is not None and "'argos'" in result.message
+    assert result.detail["constraint"] == "argos"
+    assert result.detail["orientation"] == pytest.approx(0.02 - 0.005, abs=2e-3)
+
+
+def test_r2_tiny_start_violation_is_projected(r2: Robot) -> None:
+    problem = tilted(argos_step(r2), 0.0055)  # 0.5 mrad beyond the ARGOS tolerance
+    result = plan(problem, PlannerOptions(seed=1))
+    assert result.status == "ok", result.message
+    assert 0 < result.detail["start_projected"] < 0.01
+    assert result.trajectory is not None
+    np.testing.assert_allclose(result.trajectory.q[0], problem.start, atol=1e-12)
