@@ -75,7 +75,9 @@ def sample_goals(
         rng: the only source of randomness.
         samples: goals wanted.
         attempts: seeds tried at most.
-        sigma: standard deviation [rad] of the Gaussian noise on ``seed_joints``.
+        sigma: standard deviation [rad] of the Gaussian noise on ``seed_joints``; when the
+            first half of the attempts found no goal, the rest seed those joints uniformly
+            within their limits instead.
         seed_joints: q indices of the joints the noise moves (the projector's joints).
         joint_goal: q index → angle [rad] set in every seed (a joint-space goal).
         separation: goals closer than this (largest coordinate difference) are duplicates.
@@ -97,8 +99,13 @@ def sample_goals(
             for index, value in joint_goal.items():
                 seed[index] = value
         if tried and len(seed_joints):
-            noise = rng.normal(0.0, sigma, len(seed_joints))
-            seed[seed_joints] = np.clip(seed[seed_joints] + noise, lower, upper)
+            if not goals and tried >= attempts // 2:
+                # The solutions near the start all failed (an arm whose nearby postures all
+                # collide, say): restart from seeds anywhere within the joint limits.
+                seed[seed_joints] = rng.uniform(lower, upper)
+            else:
+                noise = rng.normal(0.0, sigma, len(seed_joints))
+                seed[seed_joints] = np.clip(seed[seed_joints] + noise, lower, upper)
         tried += 1
         result = project(seed, rng)
         iterations += result.iterations

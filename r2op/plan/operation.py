@@ -1,0 +1,377 @@
+"""Planning a whole operation: subtask after subtask, each from the previous one's end.
+
+For a motion subtask the compiled stacks are resolved in the current world (fixed links and
+``current`` targets captured there, :mod:`r2op.plan.resolve`), a collision world is set up
+with the ACM in force and the held objects, the workspace is re-centred, and
+:func:`r2op.plan.planner.plan` plans it. Actions change the world: ``grasp`` attaches an object
+where the link holds it, ``release`` leaves it where it is, ``dock`` plans the gripper's short
+descent onto the handrail's ``grasp`` frame (the handrail rendezvous: only that leg moves,
+under the previous motion's path constraints). ``gripper`` commands move nothing here; the runner sends them.
+
+:class:`SubtaskPlanner` keeps the robot model and does one subtask at a time, so the runner can
+plan from the *measured* state instead of the planned one.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+import numpy.typing as npt
+
+from r2op.compile.compiler import CompiledOperation, CompiledSubtask, StackEntry
+from r2op.compile.stacks import resolve_effector
+from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
+from r2op.plan.planner import PlannerOptions, PlanningProblem, PlanResult, plan
+from r2op.plan.resolve import resolve_stack
+from r2op.robot.acm import AllowedCollisionMatrix
+from r2op.robot.collision import CollisionWorld
+from r2op.robot.kinematics import Kinematics
+from r2op.robot.model import Robot
+from r2op.scene.world import WorldState, initial_state
+from r2op.spec.load import LoadResult
+
+FloatArray = npt.NDArray[np.float64]
+Outcome = Literal["ok", "failed", "skipped"]
+
+DOCK_POSITION_TOLERANCE = 0.002
+"""How close [m] the docking gripper's tip must come to the handrail's grasp frame."""
+DOCK_ORIENTATION_TOLERANCE = 0.02
+"""How well [rad] the docking gripper must line up with the handrail's grasp frame."""
+
+
+@dataclass(frozen=True)
+class SubtaskPlan:
+    """The plan of one subtask.
+
+    Attributes:
+        index: position in the operation.
+        name: the subtask's name.
+        kind: ``motion`` or ``action``.
+        outcome: ``ok``, ``failed`` or ``skipped`` (outside ``--from``/``--until``).
+        segments: the planner's results, one per goal (several for a waypoint sequence, one
+            for a dock's descent, none for other actions).
+        start: the configuration it starts from.
+        end: the configuration it ends in.
+        seconds: wall time spent planning it [s].
+        message: why it failed.
+    """
+
+    index: int
+    name: str
+    kind: Literal["motion", "action"]
+    outcome: Outcome
+    segments: tuple[PlanResult, ...]
+    start: FloatArray
+    end: FloatArray
+    seconds: float
+    message: str | None = None
+
+    @property
+    def worst_violation(self) -> tuple[float, float]:
+        """The worst (position [m], orientation [rad]) path-stack violation over the samples."""
+        if not self.segments:
+            return 0.0, 0.0
+        return (
+            max(s.stats.worst_position_violation for s in self.segments),
+            max(s.stats.worst_orientation_violation for s in self.segments),
+        )
+
+
+@dataclass(frozen=True)
+class OperationPlan:
+    """The plans of an operation's subtasks, in order."""
+
+    name: str
+    subtasks: tuple[SubtaskPlan, ...]
+
+    @property
+    def ok(self) -> bool:
+        """True when no subtask failed."""
+        return all(s.outcome != "failed" for s in self.subtasks)
+
+    @property
+    def failure(self) -> SubtaskPlan | None:
+        """The first failed subtask, if any."""
+        return next((s for s in self.subtasks if s.outcome == "failed"), None)
+
+
+def acm_of(robot: Robot, subtask: CompiledSubtask) -> AllowedCollisionMatrix:
+    """The robot's disabled pairs with the subtask's ACM changes applied in order."""
+    acm = AllowedCollisionMatrix.from_pairs(robot.description.disabled_collisions)
+    for verdict, a, b, _ in subtask.acm:
+        acm = acm.allow(a, b) if verdict == "allow" else acm.forbid(a, b)
+    return acm
+
+
+@dataclass
+class SubtaskPlanner:
+    """Plans the subtasks of one compiled operation, one at a time, from a given world.
+
+    Attributes:
+        compiled: the compiled operation.
+        robot: its robot model.
+        options: planner options applied to every subtask (time limit and seed are
+            overridden by the subtask's compiled planner options unless ``seed`` is given).
+        seed: a seed for every subtask instead of the operation's.
+    """
+
+    compiled: CompiledOperation
+    robot: Robot
+    options: PlannerOptions = field(default_factory=PlannerOptions)
+    seed: int | None = None
+
+    def __post_init__(self) -> None:
+        self.kin = Kinematics(self.robot)
+        self.folder = Path(self.compiled.file).resolve().parent
+
+    def initial_state(self, load: LoadResult) -> WorldState:
+        """The world at the operation's start."""
+        return initial_state(self.robot, self.compiled.operation, load.objects())
+
+    # ----------------------------------------------------------------- one subtask
+
+    def plan_subtask(self, subtask: CompiledSubtask, state: WorldState) -> SubtaskPlan:
+        """Plan ``subtask`` from ``state`` (actions that move nothing return at once)."""
+        began = time.perf_counter()
+        if subtask.kind == "action":
+            segments, message = self._plan_action(subtask, state)
+        else:
+            segments, message = self._plan_motion(subtask, state)
+        end = state.q
+        ok = message is None
+        if segments and ok:
+            trajectory = segments[-1].trajectory
+            assert trajectory is not None
+            end = np.array(trajectory.q[-1])
+        return SubtaskPlan(
+            index=subtask.index,
+            name=subtask.name,
+            kind=subtask.kind,
+            outcome="ok" if ok else "failed",
+            segments=tuple(segments),
+            start=np.array(state.q),
+            end=end,
+            seconds=time.perf_counter() - began,
+            message=message,
+        )
+
+    def apply(self, subtask: CompiledSubtask, state: WorldState, q: FloatArray) -> WorldState:
+        """The world after ``subtask`` ended with the robot at ``q`` (grasps and releases)."""
+        state = state.with_q(q)
+        action = subtask.action or {}
+        self.kin.update(state.q)
+        if "grasp" in action:
+            return state.grasp(str(action["object"]), str(action["grasp"]), self.kin)
+        if "release" in action:
+            return state.release(str(action["release"]), self.kin)
+        return state
+
+    def _options(self, subtask: CompiledSubtask) -> PlannerOptions:
+        chosen = dict(subtask.planner)
+        seed = self.seed if self.seed is not None else int(chosen.get("seed", self.options.seed))
+        return replace(
+            self.options,
+            time_limit=float(chosen.get("time_limit", self.options.time_limit)),
+            seed=seed + subtask.index,
+        )
+
+    def _world(self, subtask: CompiledSubtask, state: WorldState) -> CollisionWorld:
+        self.kin.update(state.q)
+        world = CollisionWorld(
+            self.robot,
+            state.collision_objects(self.folder, self.kin),
+            acm_of(self.robot, subtask),
+        )
+        for name, held in state.held.items():
+            if name in world.objects:
+                world.attach(name, held.link, state.q)
+        return world
+
+    def _workspace(
+        self, subtask: CompiledSubtask, state: WorldState
+    ) -> tuple[FloatArray, FloatArray] | None:
+        if subtask.workspace is None:
+            return None
+        center_name, size = subtask.workspace
+        self.kin.update(state.q)
+        center = state.world_pose(center_name, self.kin)[:3, 3]
+        half = np.asarray(size, dtype=float) / 2
+        return center - half, center + half
+
+    def _problem(
+        self,
+        subtask: CompiledSubtask,
+        state: WorldState,
+        goal_stack: Sequence[StackEntry],
+        world: CollisionWorld,
+        extra_goal: Iterable[PoseConstraint] = (),
+        joints: Sequence[str] | None = None,
+        floating_base: bool | None = None,
+    ) -> PlanningProblem:
+        assert subtask.root is not None
+        self.kin.update(state.q)
+        path_g, path_r = resolve_stack(subtask.path_stack, state, self.kin, self.folder)
+        goal_g, goal_r = resolve_stack(goal_stack, state, self.kin, self.folder)
+        return PlanningProblem(
+            robot=self.robot,
+            start=np.array(state.q),
+            joints=tuple(joints if joints is not None else subtask.root.joints),
+            floating_base=(subtask.root.floating_base if floating_base is None else floating_base),
+            path_globals=path_g,
+            path_relatives=path_r,
+            goal_globals=(*goal_g, *extra_goal),
+            goal_relatives=goal_r,
+            joint_goal=subtask.joint_goal,
+            is_valid=lambda q: not world.in_collision(q),
+            workspace=self._workspace(subtask, state),
+            name=subtask.name,
+        )
+
+    def _plan_motion(
+        self, subtask: CompiledSubtask, state: WorldState
+    ) -> tuple[list[PlanResult], str | None]:
+        world = self._world(subtask, state)
+        options = self._options(subtask)
+        stacks = [w.goal_stack for w in subtask.waypoints] or [subtask.goal_stack]
+        results: list[PlanResult] = []
+        for k, stack in enumerate(stacks):
+            result = plan(self._problem(subtask, state, stack, world), options)
+            results.append(result)
+            if result.status != "ok" or result.trajectory is None:
+                where = f" (waypoint {k})" if subtask.waypoints else ""
+                return results, f"{result.status}{where}: {result.message}"
+            state = state.with_q(np.array(result.trajectory.q[-1]))
+        return results, None
+
+    def _plan_action(
+        self, subtask: CompiledSubtask, state: WorldState
+    ) -> tuple[list[PlanResult], str | None]:
+        action = subtask.action or {}
+        if "dock" not in action:
+            return [], None
+        return self._plan_dock(subtask, state, str(action["dock"]), str(action["onto"]))
+
+    def _plan_dock(
+        self, subtask: CompiledSubtask, state: WorldState, gripper: str, onto: str
+    ) -> tuple[list[PlanResult], str | None]:
+        """The handrail rendezvous: the gripper tip onto ``onto``'s grasp frame."""
+        effector = resolve_effector(self.robot.folder, gripper)
+        if effector is None:
+            return [], f"{gripper} is not an end effector"
+        tip = effector[1].tip
+        previous = self._previous_motion(subtask.index)
+        if previous is None or previous.root is None:
+            return [], "a dock needs a motion subtask before it (for the stance and path)"
+        grasp = f"{onto}/grasp" if "grasp" in state.objects[onto].frames else onto
+        self.kin.update(state.q)
+        target = PoseConstraint(
+            name=f"dock {tip} onto {grasp}",
+            frame=FrameRef(tip),
+            base=FrameRef.world(state.world_pose(grasp, self.kin)),
+            target=np.eye(4),
+            position=PositionVolume.of_sphere(DOCK_POSITION_TOLERANCE),
+            orientation=np.full(3, DOCK_ORIENTATION_TOLERANCE),
+        )
+        # Only the docking leg moves: whatever holds the robot, and the torso, stay put.
+        joints = self.robot.folder.graph.moving_joints_between(self.robot.folder.tree.root, tip)
+        docking = replace(subtask, root=previous.root, path_stack=previous.path_stack)
+        world = self._world(docking, state)
+        problem = self._problem(
+            docking, state, previous.path_stack, world, [target], joints, floating_base=False
+        )
+        result = plan(replace(problem, joint_goal=None), self._options(subtask))
+        if result.status != "ok":
+            return [result], f"dock {result.status}: {result.message}"
+        return [result], None
+
+    def _previous_motion(self, index: int) -> CompiledSubtask | None:
+        for subtask in reversed(self.compiled.subtasks[:index]):
+            if subtask.kind == "motion":
+                return subtask
+        return None
+
+
+def plan_operation(
+    compiled: CompiledOperation,
+    load: LoadResult,
+    robot: Robot,
+    *,
+    options: PlannerOptions | None = None,
+    seed: int | None = None,
+    first: str | None = None,
+    last: str | None = None,
+    progress: Callable[[CompiledSubtask, SubtaskPlan | None], None] | None = None,
+) -> OperationPlan:
+    """Plan ``compiled`` subtask after subtask, each from the previous plan's end state.
+
+    Args:
+        compiled: the compiled operation.
+        load: the loaded operation (for its objects).
+        robot: the robot model.
+        options: planner options (time limit and seed come from the operation).
+        seed: one seed for every subtask instead of the operation's.
+        first: report from this subtask on; the ones before are still planned, since their
+            end state is where it starts, but left out of the result.
+        last: stop after this subtask.
+        progress: called before (with ``None``) and after planning each reported subtask.
+
+    Planning stops at the first subtask that fails; the rest are ``skipped``.
+    """
+    planner = SubtaskPlanner(compiled, robot, options or PlannerOptions(), seed)
+    state = planner.initial_state(load)
+    names = [s.name for s in compiled.subtasks]
+    begin = names.index(first) if first is not None else 0
+    end = names.index(last) if last is not None else len(names) - 1
+    plans: list[SubtaskPlan] = []
+    failed = False
+    for subtask in compiled.subtasks[: end + 1]:
+        reported = subtask.index >= begin
+        if failed:
+            plans.append(_skipped(subtask, state.q))
+            continue
+        if progress is not None and reported:
+            progress(subtask, None)
+        result = planner.plan_subtask(subtask, state)
+        if reported or result.outcome == "failed":
+            plans.append(result)
+        if progress is not None and reported:
+            progress(subtask, result)
+        if result.outcome == "failed":
+            failed = True
+            continue
+        state = planner.apply(subtask, state, result.end)
+    return OperationPlan(compiled.name, tuple(plans))
+
+
+def _skipped(subtask: CompiledSubtask, q: FloatArray) -> SubtaskPlan:
+    return SubtaskPlan(subtask.index, subtask.name, subtask.kind, "skipped", (), q, q, 0.0)
+
+
+def plan_data(result: OperationPlan) -> dict[str, Any]:
+    """The plan as JSON-ready data: per subtask, its outcome, statistics and trajectories."""
+    subtasks = []
+    for s in result.subtasks:
+        entry: dict[str, Any] = {
+            "name": s.name,
+            "index": s.index,
+            "kind": s.kind,
+            "outcome": s.outcome,
+        }
+        if s.message is not None:
+            entry["message"] = s.message
+        entry["segments"] = [
+            {
+                "status": r.status,
+                "message": r.message,
+                "stats": {k: v for k, v in asdict(r.stats).items() if not k.startswith("seconds")},
+                "trajectory": None if r.trajectory is None else r.trajectory.to_dict(),
+            }
+            for r in s.segments
+        ]
+        subtasks.append(entry)
+    return {"operation": result.name, "ok": result.ok, "subtasks": subtasks}
