@@ -6,7 +6,8 @@ with the ACM in force and the held objects, the workspace is re-centred, and
 :func:`r2op.plan.planner.plan` plans it. Actions change the world: ``grasp`` attaches an object
 where the link holds it, ``release`` leaves it where it is, ``dock`` plans the gripper's short
 descent onto the handrail's ``grasp`` frame (the handrail rendezvous: only that leg moves,
-under the previous motion's path constraints). ``gripper`` commands move nothing here; the runner sends them.
+under the previous motion's path constraints). ``gripper`` commands move nothing here; the
+runner sends them.
 
 :class:`SubtaskPlanner` keeps the robot model and does one subtask at a time, so the runner can
 plan from the *measured* state instead of the planned one.

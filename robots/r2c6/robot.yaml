@@ -45,22 +45,9 @@ limits:
   acceleration: {"r2/waist/*": 0.6, "r2/*_arm/*": 1.2, "r2/*_leg/*": 0.6}
 
 poses:
+  # stow: arms folded in front of the hips, knees and ankles bent; ready: palms in front of
+  # the chest, manipulation-ready. Both collision-free (tests/unit/robot).
   stow:
-    r2/waist/joint0: 0.0
-    r2/left_arm/joint0: 0.0
-    r2/left_arm/joint1: -0.2
-    r2/left_arm/joint2: -1.6
-    r2/left_arm/joint3: -1.9
-    r2/left_arm/joint4: 0.0
-    r2/left_arm/wrist/pitch: 0.0
-    r2/left_arm/wrist/yaw: 0.0
-    r2/right_arm/joint0: 0.0
-    r2/right_arm/joint1: -0.2
-    r2/right_arm/joint2: 1.6
-    r2/right_arm/joint3: -1.9
-    r2/right_arm/joint4: 0.0
-    r2/right_arm/wrist/pitch: 0.0
-    r2/right_arm/wrist/yaw: 0.0
     r2/left_leg/joint0: 0.0
     r2/left_leg/joint1: 0.0
     r2/left_leg/joint2: 0.0
@@ -75,36 +62,51 @@ poses:
     r2/right_leg/joint4: 0.0
     r2/right_leg/joint5: 1.2
     r2/right_leg/joint6: 0.0
-  ready:
     r2/waist/joint0: 0.0
-    r2/left_arm/joint0: 0.3
-    r2/left_arm/joint1: -0.6
-    r2/left_arm/joint2: -1.9
-    r2/left_arm/joint3: -1.3
+    r2/left_arm/joint0: 0.367
+    r2/left_arm/joint1: -0.673
+    r2/left_arm/joint2: -1.178
+    r2/left_arm/joint3: -1.884
     r2/left_arm/joint4: 0.0
-    r2/left_arm/wrist/pitch: 0.0
+    r2/left_arm/wrist/pitch: 0.002
     r2/left_arm/wrist/yaw: 0.0
-    r2/right_arm/joint0: -0.3
-    r2/right_arm/joint1: -0.6
-    r2/right_arm/joint2: 1.9
-    r2/right_arm/joint3: -1.3
-    r2/right_arm/joint4: 0.0
-    r2/right_arm/wrist/pitch: 0.0
+    r2/right_arm/joint0: -0.367
+    r2/right_arm/joint1: -0.673
+    r2/right_arm/joint2: 1.178
+    r2/right_arm/joint3: -1.884
+    r2/right_arm/joint4: -0.0
+    r2/right_arm/wrist/pitch: 0.002
     r2/right_arm/wrist/yaw: 0.0
+  ready:
     r2/left_leg/joint0: 0.0
-    r2/left_leg/joint1: -0.3
+    r2/left_leg/joint1: 0.0
     r2/left_leg/joint2: 0.0
-    r2/left_leg/joint3: 0.8
+    r2/left_leg/joint3: 1.2
     r2/left_leg/joint4: 0.0
-    r2/left_leg/joint5: 0.8
+    r2/left_leg/joint5: 1.2
     r2/left_leg/joint6: 0.0
     r2/right_leg/joint0: 0.0
-    r2/right_leg/joint1: -0.3
+    r2/right_leg/joint1: 0.0
     r2/right_leg/joint2: 0.0
-    r2/right_leg/joint3: 0.8
+    r2/right_leg/joint3: 1.2
     r2/right_leg/joint4: 0.0
-    r2/right_leg/joint5: 0.8
+    r2/right_leg/joint5: 1.2
     r2/right_leg/joint6: 0.0
+    r2/waist/joint0: 0.0
+    r2/left_arm/joint0: -0.37
+    r2/left_arm/joint1: -0.601
+    r2/left_arm/joint2: -0.968
+    r2/left_arm/joint3: -1.828
+    r2/left_arm/joint4: 0.0
+    r2/left_arm/wrist/pitch: 0.014
+    r2/left_arm/wrist/yaw: 0.0
+    r2/right_arm/joint0: 0.37
+    r2/right_arm/joint1: -0.601
+    r2/right_arm/joint2: 0.968
+    r2/right_arm/joint3: -1.828
+    r2/right_arm/joint4: -0.0
+    r2/right_arm/wrist/pitch: 0.014
+    r2/right_arm/wrist/yaw: 0.0
 
 # r2op's own collision geometry: per link, capsules {a, b, radius} and spheres {center,
 # radius} in the link frame [m]. Fitted once to enclose the published link shapes (the
