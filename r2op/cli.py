@@ -10,7 +10,7 @@ import json
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated, NoReturn
+from typing import Annotated, Any, NoReturn
 
 import typer
 from rich.console import Console
@@ -26,6 +26,7 @@ class ExitCode(enum.IntEnum):
     USAGE = 2  # bad arguments, a file that does not exist, an unknown robot given directly
     PLANNING_FAILED = 3
     EXECUTION_FAULT = 4
+    INTERRUPTED = 130  # Ctrl-C: the robot stopped, the log closed
 
 
 app = typer.Typer(
@@ -149,6 +150,160 @@ def compile_(
     else:
         out.write_text(text, encoding="utf-8")
         errors.print(f"wrote {out}")
+
+
+def _compiled_or_exit(file: Path, allow_outside: bool) -> Any:
+    """Validate and compile ``file``; print diagnostics; exit 1 (2) when it cannot be used."""
+    from r2op.check.render import render
+    from r2op.check.validate import ValidationReport
+    from r2op.compile.compiler import compile_file
+
+    if not file.is_file():
+        errors.print(f"[bold red]error:[/] no such file: {file}")
+        _exit(ExitCode.USAGE)
+    result = compile_file(file, allow_outside=allow_outside)
+    if result.diagnostics and result.report is not None:
+        report = result.report
+        shown = ValidationReport(report.file, result.diagnostics, report.load, report.robot)
+        render([shown], "full" if errors.is_terminal else "concise", errors)
+    if result.compiled is None:
+        _exit(ExitCode.INVALID)
+    return result
+
+
+def _check_names(compiled: Any, *names: str | None) -> None:
+    known = [s.name for s in compiled.subtasks]
+    for name in names:
+        if name is not None and name not in known:
+            from r2op.errors import did_you_mean
+
+            close = did_you_mean(name, known)
+            hint = f' — did you mean "{close[0]}"?' if close else f"; subtasks: {', '.join(known)}"
+            errors.print(f'[bold red]error:[/] no subtask "{name}"{hint}')
+            _exit(ExitCode.USAGE)
+
+
+FromOption = Annotated[str | None, typer.Option("--from", help="Start at this subtask.")]
+UntilOption = Annotated[str | None, typer.Option("--until", help="Stop after this subtask.")]
+SeedOption = Annotated[
+    int | None, typer.Option(help="One planner seed for every subtask (default: the file's).")
+]
+
+
+@app.command()
+def plan(
+    file: Annotated[Path, typer.Argument(help="The operation file.", show_default=False)],
+    out: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Write the plan (JSON) here.")
+    ] = None,
+    seed: SeedOption = None,
+    first: FromOption = None,
+    last: UntilOption = None,
+    allow_outside: Annotated[bool, typer.Option(help="Allow files outside its folder.")] = False,
+) -> None:
+    """Plan every subtask, each from the previous plan's end state; summarise the plans."""
+    from r2op.plan.operation import plan_data, plan_operation
+    from r2op.plan.render import PlanProgress, plan_table
+    from r2op.robot.model import Robot
+
+    result = _compiled_or_exit(file, allow_outside)
+    compiled = result.compiled
+    _check_names(compiled, first, last)
+    with _user_errors():
+        robot = Robot.load(compiled.robot.name, base_dir=Path(compiled.file).resolve().parent)
+    with PlanProgress(errors, len(compiled.subtasks)) as progress:
+        planned = plan_operation(
+            compiled,
+            result.report.load,
+            robot,
+            seed=seed,
+            first=first,
+            last=last,
+            progress=progress.update,
+        )
+    console.print(plan_table(planned))
+    if out is not None:
+        out.write_text(json.dumps(plan_data(planned), indent=1) + "\n", encoding="utf-8")
+        errors.print(f"wrote {out}")
+    failure = planned.failure
+    if failure is not None:
+        span = compiled.subtasks[failure.index].span
+        where = f"{span.file}:{span.line}:{span.column}: " if span is not None else ""
+        errors.print(
+            f"{where}[bold red]error[P201]:[/] subtask {failure.name!r} could not be "
+            f"planned: {failure.message}"
+        )
+        _exit(ExitCode.PLANNING_FAILED)
+
+
+@app.command()
+def run(
+    file: Annotated[Path, typer.Argument(help="The operation file.", show_default=False)],
+    log: Annotated[Path, typer.Option(help="The MCAP run log to write.")] = Path("run.mcap"),
+    seed: SeedOption = None,
+    first: FromOption = None,
+    last: UntilOption = None,
+    resume: Annotated[
+        Path | None, typer.Option(help="Continue after the last completed subtask of this log.")
+    ] = None,
+    realtime: Annotated[bool, typer.Option(help="Pace execution at the robot's speed.")] = False,
+    allow_outside: Annotated[bool, typer.Option(help="Allow files outside its folder.")] = False,
+) -> None:
+    """Plan and execute every subtask on the simulated R2, each from the measured state."""
+    from r2op.robot.model import Robot
+    from r2op.run.render import RunProgress, run_table
+    from r2op.run.runner import Runner, RunOptions
+
+    result = _compiled_or_exit(file, allow_outside)
+    compiled = result.compiled
+    _check_names(compiled, first, last)
+    if resume is not None and not resume.is_file():
+        errors.print(f"[bold red]error:[/] no such run log: {resume}")
+        _exit(ExitCode.USAGE)
+    if resume is not None and resume.resolve() == log.resolve():
+        errors.print("[bold red]error:[/] --resume and --log must be different files")
+        _exit(ExitCode.USAGE)
+    with _user_errors():
+        robot = Robot.load(compiled.robot.name, base_dir=Path(compiled.file).resolve().parent)
+    options = RunOptions(seed=seed, first=first, last=last, realtime=realtime)
+    with RunProgress(errors, len(compiled.subtasks)) as progress:
+        runner = Runner(
+            compiled, result.report.load, robot, options, log=log, progress=progress.update
+        )
+        try:
+            outcome = runner.run(resume=resume)
+        except FileNotFoundError as error:
+            errors.print(f"[bold red]error:[/] {error}")
+            _exit(ExitCode.USAGE)
+    console.print(run_table(outcome))
+    errors.print(f"run log: {log} (r2op inspect {log})")
+    if outcome.status == "ok":
+        return
+    done = outcome.last_completed
+    hint = f"r2op run {file} --resume {log} --log NEW.mcap"
+    errors.print(f"[bold red]stopped:[/] {outcome.message}")
+    if done is not None:
+        errors.print(f"completed up to {done.name!r}; to continue: {hint}")
+    codes = {"planning_failed": ExitCode.PLANNING_FAILED, "interrupted": ExitCode.INTERRUPTED}
+    _exit(codes.get(outcome.status, ExitCode.EXECUTION_FAULT))
+
+
+@app.command()
+def inspect(
+    log: Annotated[Path, typer.Argument(help="An MCAP run log.", show_default=False)],
+) -> None:
+    """What a run log says: what ran, per-subtask outcome and timings, faults, violations."""
+    from r2op.run.log import read_log, render_summary
+
+    if not log.is_file():
+        errors.print(f"[bold red]error:[/] no such file: {log}")
+        _exit(ExitCode.USAGE)
+    try:
+        summary = read_log(log)
+    except Exception as error:  # a file that is not an MCAP log at all
+        errors.print(f"[bold red]error:[/] {log} is not a readable r2op run log: {error}")
+        _exit(ExitCode.USAGE)
+    console.print(render_summary(summary))
 
 
 @robot_app.command("show")

@@ -15,6 +15,7 @@ plan from the *measured* state instead of the planned one.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass, field, replace
@@ -172,16 +173,24 @@ class SubtaskPlanner:
             return state.release(str(action["release"]), self.kin)
         return state
 
-    def _options(self, subtask: CompiledSubtask) -> PlannerOptions:
+    def _options(
+        self, subtask: CompiledSubtask, path: Sequence[StackEntry] | None = None
+    ) -> PlannerOptions:
         chosen = dict(subtask.planner)
         seed = self.seed if self.seed is not None else int(chosen.get("seed", self.options.seed))
+        stack = subtask.path_stack if path is None else path
+        space = self.options.space
+        if space == "projected" and stack and all(_is_equality(e) for e in stack):
+            space = "tangent_bundle"
         return replace(
             self.options,
             time_limit=float(chosen.get("time_limit", self.options.time_limit)),
             seed=seed + subtask.index,
+            space=space,
         )
 
-    def _world(self, subtask: CompiledSubtask, state: WorldState) -> CollisionWorld:
+    def collision_world(self, subtask: CompiledSubtask, state: WorldState) -> CollisionWorld:
+        """The robot and objects of ``state`` with the subtask's ACM and held objects attached."""
         self.kin.update(state.q)
         world = CollisionWorld(
             self.robot,
@@ -236,7 +245,7 @@ class SubtaskPlanner:
     def _plan_motion(
         self, subtask: CompiledSubtask, state: WorldState
     ) -> tuple[list[PlanResult], str | None]:
-        world = self._world(subtask, state)
+        world = self.collision_world(subtask, state)
         options = self._options(subtask)
         stacks = [w.goal_stack for w in subtask.waypoints] or [subtask.goal_stack]
         results: list[PlanResult] = []
@@ -281,20 +290,62 @@ class SubtaskPlanner:
         # Only the docking leg moves: whatever holds the robot, and the torso, stay put.
         joints = self.robot.folder.graph.moving_joints_between(self.robot.folder.tree.root, tip)
         docking = replace(subtask, root=previous.root, path_stack=previous.path_stack)
-        world = self._world(docking, state)
+        world = self.collision_world(docking, state)
         problem = self._problem(
             docking, state, previous.path_stack, world, [target], joints, floating_base=False
         )
-        result = plan(replace(problem, joint_goal=None), self._options(subtask))
+        options = self._options(subtask, previous.path_stack)
+        result = plan(replace(problem, joint_goal=None), options)
         if result.status != "ok":
             return [result], f"dock {result.status}: {result.message}"
         return [result], None
+
+    def path_source(self, subtask: CompiledSubtask) -> CompiledSubtask | None:
+        """The subtask whose path stack holds while ``subtask`` moves: itself for a motion,
+        the previous motion for a dock, ``None`` for an action that does not move."""
+        if subtask.kind == "motion":
+            return subtask
+        if "dock" in (subtask.action or {}):
+            return self._previous_motion(subtask.index)
+        return None
 
     def _previous_motion(self, index: int) -> CompiledSubtask | None:
         for subtask in reversed(self.compiled.subtasks[:index]):
             if subtask.kind == "motion":
                 return subtask
         return None
+
+
+EQUALITY_POSITION = 0.005
+"""A path constraint held within this [m] about its captured target is treated as an equation."""
+EQUALITY_ORIENTATION = 0.01
+"""The same [rad] for each bounded orientation axis."""
+
+
+def _is_equality(item: StackEntry) -> bool:
+    """Whether a path constraint is tight about a target captured at the start: the start
+    satisfies it exactly, so it can be planned as the equation "stay as you are" on the axes
+    it bounds (OMPL's tangent-bundle space, measured 6x faster than projection on these
+    manifolds: docs/performance.md). The sampled trajectory is still checked against the
+    constraint as written."""
+    e = item.entry
+    if e.target != "current":
+        return False
+    position = e.position
+    if position is not None:
+        size = position.model_dump(exclude_none=True)
+        ((kind, value),) = size.items()
+        if kind == "sphere" and float(value) > EQUALITY_POSITION:
+            return False
+        if kind == "box" and max(value) > 2 * EQUALITY_POSITION:
+            return False
+        if kind not in ("sphere", "box"):
+            return False
+    if e.orientation is not None:
+        bounded = [t for t in e.orientation if math.isfinite(t) and t < math.pi]
+        if any(t > EQUALITY_ORIENTATION for t in bounded):
+            return False
+    return position is not None or e.orientation is not None
 
 
 def plan_operation(

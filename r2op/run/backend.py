@@ -398,7 +398,7 @@ class SimulationOptions:
     safety_band: float = math.radians(3.0)
     gravity: float = 9.81
     leg_compliance: float = 0.005
-    leg_deflection_max: float = 0.005
+    leg_deflection_max: float = 0.0008
     leg_noise: float = 2e-4
     capture_position: float = 0.02
     capture_angle: float = 0.15

@@ -84,6 +84,7 @@ TOPICS: dict[str, str] = {
     "/r2op/plan": "r2op.Plan",
     "/r2op/constraints": "r2op.ConstraintErrors",
     "/r2op/fault": "r2op.Fault",
+    "/r2op/checkpoint": "r2op.Checkpoint",
 }
 """Every channel of a run log and its schema name."""
 
@@ -780,6 +781,46 @@ class RunLogWriter:
         )
         self.write_log(fault.time, str(fault), "error")
         self.flush()
+
+    def write_checkpoint(self, index: int, subtask: str, state: MeasuredState) -> None:
+        """The measured world after subtask ``index`` completed (what ``--resume`` reads)."""
+        self.write(
+            "/r2op/checkpoint",
+            state.time,
+            {
+                "timestamp": timestamp(state.time),
+                "subtask": subtask,
+                "index": index,
+                "q": [float(v) for v in state.q],
+                "holds": [
+                    {
+                        "link": h.link,
+                        "object": h.object,
+                        "grasp": h.grasp,
+                        "pose": np.asarray(h.pose).tolist(),
+                    }
+                    for h in state.holds
+                ],
+                "attached": [
+                    {
+                        "object": a.object,
+                        "link": a.link,
+                        "link_to_object": np.asarray(a.link_to_object).tolist(),
+                    }
+                    for a in state.attached
+                ],
+                "object_poses": {k: np.asarray(v).tolist() for k, v in state.object_poses.items()},
+            },
+        )
+        self.flush()
+
+
+def last_checkpoint(path: str | Path) -> dict[str, Any] | None:
+    """The last ``/r2op/checkpoint`` of a run log (a killed writer's file too), if any."""
+    last = None
+    for message in iter_messages(path, topics=["/r2op/checkpoint"]):
+        last = message.data
+    return last
 
 
 # --------------------------------------------------------------------------------- reading

@@ -219,9 +219,52 @@ FAULT = _root(
     ),
 )
 
+CHECKPOINT = _root(
+    "r2op.Checkpoint",
+    "The measured world after a completed subtask: where `r2op run --resume` continues",
+    _object(
+        {
+            "timestamp": TIME,
+            "subtask": {"type": "string"},
+            "index": {"type": "integer", "minimum": 0},
+            "q": _array({"type": "number"}),
+            "holds": _array(
+                _object(
+                    {
+                        "link": {"type": "string"},
+                        "object": {"type": "string"},
+                        "grasp": {"type": "string"},
+                        "pose": _array(_array({"type": "number"})),
+                    }
+                )
+            ),
+            "attached": _array(
+                _object(
+                    {
+                        "object": {"type": "string"},
+                        "link": {"type": "string"},
+                        "link_to_object": _array(_array({"type": "number"})),
+                    }
+                )
+            ),
+            "object_poses": {"type": "object"},
+        }
+    ),
+)
+
 BY_NAME: dict[str, Schema] = {
     s["title"]: s
-    for s in (FRAME_TRANSFORMS, JOINT_STATES, SCENE_UPDATE, LOG, SUBTASK, PLAN, CONSTRAINTS, FAULT)
+    for s in (
+        FRAME_TRANSFORMS,
+        JOINT_STATES,
+        SCENE_UPDATE,
+        LOG,
+        SUBTASK,
+        PLAN,
+        CONSTRAINTS,
+        FAULT,
+        CHECKPOINT,
+    )
 }
 """Every schema, by name."""
 

@@ -1,0 +1,509 @@
+"""The runner: plan and execute each subtask on a backend, starting from the measured state.
+
+For every subtask the runner reads the backend's state, re-captures fixed links and
+``current`` targets there (the robot drifts: ARGOS, leg compliance), re-centres the
+workspace, plans (:class:`r2op.plan.operation.SubtaskPlanner`), executes, checks the path
+stack on the measured samples, applies the action (grippers, grasps, docking) and goes on.
+Everything goes into an MCAP run log (:mod:`r2op.run.log`) that is valid at every moment:
+a planning failure, a fault or Ctrl-C closes it with the reason, and ``--resume`` continues
+from its last checkpoint.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+import numpy.typing as npt
+
+from r2op.compile.compiler import CompiledOperation, CompiledSubtask
+from r2op.compile.output import to_json
+from r2op.compile.stacks import resolve_effector
+from r2op.plan.constraints import violations
+from r2op.plan.operation import SubtaskPlanner
+from r2op.plan.planner import PlannerOptions
+from r2op.plan.resolve import resolve_stack
+from r2op.robot.model import Robot
+from r2op.run.backend import (
+    Backend,
+    ExecutionResult,
+    Fault,
+    SimObject,
+    SimulatedR2,
+    SimulationOptions,
+)
+from r2op.run.log import (
+    ConstraintError,
+    FrameTree,
+    RunLogWriter,
+    SceneEntity,
+    Shape,
+    last_checkpoint,
+    state_objects,
+)
+from r2op.scene.world import Held, WorldState, pose_matrix
+from r2op.spec import models as spec
+from r2op.spec.load import LoadResult
+
+FloatArray = npt.NDArray[np.float64]
+RecordStatus = Literal["ok", "planning_failed", "fault", "skipped"]
+RunStatus = Literal["ok", "planning_failed", "fault", "interrupted"]
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """Options of a run.
+
+    Attributes:
+        seed: one planner seed for every subtask instead of the operation's.
+        first: start executing at this subtask (earlier ones are skipped).
+        last: stop after this subtask.
+        realtime: pace execution at the speed of the robot's clock.
+        simulation: options of the simulated R2 (drift, contact, faults).
+        log_rate: rate [Hz] at which measured states are logged and checked.
+        planner: planner options (time limit and seed come from the operation).
+    """
+
+    seed: int | None = None
+    first: str | None = None
+    last: str | None = None
+    realtime: bool = False
+    simulation: SimulationOptions = field(default_factory=SimulationOptions)
+    log_rate: float = 50.0
+    planner: PlannerOptions = field(default_factory=PlannerOptions)
+
+
+@dataclass(frozen=True)
+class SubtaskRecord:
+    """What happened to one subtask.
+
+    Attributes:
+        index: position in the operation.
+        name: the subtask.
+        kind: ``motion`` or ``action``.
+        status: ``ok``, ``planning_failed``, ``fault`` or ``skipped``.
+        plan_seconds: wall time planning it [s].
+        executed_seconds: robot time executing it [s].
+        worst_position: worst path-stack position violation on the measured samples [m].
+        worst_orientation: the same for orientation [rad].
+        message: why it failed.
+    """
+
+    index: int
+    name: str
+    kind: str
+    status: RecordStatus
+    plan_seconds: float = 0.0
+    executed_seconds: float = 0.0
+    worst_position: float = 0.0
+    worst_orientation: float = 0.0
+    message: str | None = None
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """The outcome of a run.
+
+    Attributes:
+        status: ``ok``, ``planning_failed``, ``fault`` or ``interrupted``.
+        records: one per subtask, in order.
+        log: the run log written, if any.
+        wall_seconds: wall time of the whole run [s].
+        robot_seconds: robot time it covered [s].
+        message: why it stopped, when it did not complete.
+    """
+
+    status: RunStatus
+    records: tuple[SubtaskRecord, ...]
+    log: Path | None
+    wall_seconds: float
+    robot_seconds: float
+    message: str | None = None
+
+    @property
+    def last_completed(self) -> SubtaskRecord | None:
+        """The last subtask that completed."""
+        done = [r for r in self.records if r.status == "ok"]
+        return done[-1] if done else None
+
+
+Progress = Callable[[CompiledSubtask, str], None]
+"""Called with a subtask and a phase: ``planning``, ``executing``, ``acting`` or ``done``."""
+
+
+def sim_objects(state: WorldState) -> list[SimObject]:
+    """The simulator's objects: handrails (any object with a ``grasp`` frame and no waypoint
+    sets) are fixed, the others movable, graspable where their waypoint sets make contact."""
+    objects = []
+    for name, obj in state.objects.items():
+        pose = np.array(state.poses[name]) if name in state.poses else np.eye(4)
+        if "grasp" in obj.frames and not obj.waypoints:
+            objects.append(SimObject(name, pose, {"grasp": pose_matrix(obj.frames["grasp"])}, True))
+            continue
+        grasps = {}
+        for set_name, waypoints in obj.waypoints.items():
+            for waypoint in waypoints.sequence:
+                if waypoint.contact:
+                    frame = state.frame_in_object(
+                        f"{name}/{waypoint.relative_to}" if waypoint.relative_to else name
+                    )
+                    target = waypoint.target
+                    local = pose_matrix(target) if isinstance(target, spec.Pose) else np.eye(4)
+                    grasps[set_name] = frame @ local
+                    break
+        objects.append(SimObject(name, pose, grasps, False))
+    return objects
+
+
+def _capsule_shape(a: FloatArray, b: FloatArray, radius: float) -> Shape:
+    axis = b - a
+    length = float(np.linalg.norm(axis))
+    pose = np.eye(4)
+    pose[:3, 3] = (a + b) / 2
+    if length > 1e-9:
+        z = axis / length
+        helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+        x = np.cross(helper, z)
+        x /= np.linalg.norm(x)
+        pose[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+    return Shape("capsule", (radius, length), pose, (0.6, 0.7, 0.9, 0.6))
+
+
+def scene_entities(robot: Robot, state: WorldState) -> list[SceneEntity]:
+    """The scene for ``/scene``: objects' shapes and the robot's collision shapes."""
+    entities = []
+    for name, obj in state.objects.items():
+        shapes: list[Shape] = []
+        for shape in obj.shapes:
+            pose = pose_matrix(shape.pose)
+            if isinstance(shape, spec.BoxShape):
+                shapes.append(Shape("box", tuple(shape.box), pose))
+            elif isinstance(shape, spec.SphereShape):
+                shapes.append(Shape("sphere", (shape.sphere,), pose))
+            elif isinstance(shape, spec.CylinderShape | spec.CapsuleShape):
+                size = shape.cylinder if isinstance(shape, spec.CylinderShape) else shape.capsule
+                kind: Any = "cylinder" if isinstance(shape, spec.CylinderShape) else "capsule"
+                shapes.append(Shape(kind, (size.radius, size.length), pose))
+        if shapes:
+            entities.append(SceneEntity(name, name, shapes, {"kind": "object"}))
+    margin = robot.description.collision_margin
+    for link, primitives in robot.description.collision.items():
+        link_shapes = []
+        for primitive in primitives:
+            if primitive.capsule is not None:
+                c = primitive.capsule
+                link_shapes.append(_capsule_shape(np.array(c.a), np.array(c.b), c.radius + margin))
+            elif primitive.sphere is not None:
+                s = primitive.sphere
+                pose = np.eye(4)
+                pose[:3, 3] = s.center
+                link_shapes.append(
+                    Shape("sphere", (s.radius + margin,), pose, (0.6, 0.7, 0.9, 0.6))
+                )
+        entities.append(SceneEntity(f"collision:{link}", link, link_shapes, {"kind": "robot"}))
+    return entities
+
+
+class Runner:
+    """Runs one compiled operation on a backend (the simulated R2 by default).
+
+    Args:
+        compiled: the compiled operation.
+        load: the loaded operation (objects, source text).
+        robot: the robot model.
+        options: run options.
+        log: where to write the run log (``None``: no log).
+        progress: called as subtasks are planned and executed.
+    """
+
+    def __init__(
+        self,
+        compiled: CompiledOperation,
+        load: LoadResult,
+        robot: Robot,
+        options: RunOptions | None = None,
+        *,
+        log: Path | None = None,
+        progress: Progress | None = None,
+    ) -> None:
+        self.compiled = compiled
+        self.load = load
+        self.robot = robot
+        self.options = options or RunOptions()
+        self.log_path = log
+        self.progress = progress
+        self.planner = SubtaskPlanner(compiled, robot, self.options.planner, self.options.seed)
+        self.tree = FrameTree(robot)
+
+    # ------------------------------------------------------------------------ set-up
+
+    def _backend(self, state: WorldState, checkpoint: dict[str, Any] | None) -> Backend:
+        options = replace(self.options.simulation, seed=self._seed())
+        if checkpoint is None:
+            sim = SimulatedR2(self.robot, state.q, sim_objects(state), options)
+            attach = self.compiled.operation.start.attach
+            if attach is not None:
+                sim.gripper(attach.link, "close").raise_for_fault()
+            sim.events()
+            return sim
+        poses = {k: np.array(v) for k, v in checkpoint["object_poses"].items()}
+        objects = [replace(o, pose=poses.get(o.name, o.pose)) for o in sim_objects(state)]
+        sim = SimulatedR2(self.robot, np.array(checkpoint["q"]), objects, options)
+        for hold in checkpoint["holds"]:
+            sim.gripper(hold["link"], "close").raise_for_fault()
+        for item in checkpoint["attached"]:
+            sim.attach(item["object"], item["link"])
+        sim.events()
+        return sim
+
+    def _seed(self) -> int:
+        if self.options.seed is not None:
+            return self.options.seed
+        return int(self.compiled.operation.defaults.planner.seed or 0)
+
+    def _measured(self, backend: Backend, state: WorldState) -> WorldState:
+        """``state`` updated to what the backend reports (configuration, objects, holds)."""
+        measured = backend.state()
+        held = {a.object: Held(a.link, np.array(a.link_to_object)) for a in measured.attached}
+        poses = {k: np.array(v) for k, v in measured.object_poses.items() if k not in held}
+        return replace(state, q=np.array(measured.q), poses=poses, held=held)
+
+    # --------------------------------------------------------------------------- run
+
+    def run(self, resume: Path | None = None) -> RunResult:
+        """Run every subtask (from the resume checkpoint, or ``--from``, to ``--until``)."""
+        began = time.perf_counter()
+        state = self.planner.initial_state(self.load)
+        checkpoint = last_checkpoint(resume) if resume is not None else None
+        if resume is not None and checkpoint is None:
+            raise FileNotFoundError(f"{resume} has no completed subtask to resume from")
+        backend = self._backend(state, checkpoint)
+        names = [s.name for s in self.compiled.subtasks]
+        begin = names.index(self.options.first) if self.options.first else 0
+        if checkpoint is not None:
+            begin = max(begin, int(checkpoint["index"]) + 1)
+        end = names.index(self.options.last) if self.options.last else len(names) - 1
+        writer = self._open_log(state, backend)
+        records: list[SubtaskRecord] = []
+        status: RunStatus = "ok"
+        message: str | None = None
+        try:
+            for subtask in self.compiled.subtasks:
+                if not begin <= subtask.index <= end or status != "ok":
+                    records.append(
+                        SubtaskRecord(subtask.index, subtask.name, subtask.kind, "skipped")
+                    )
+                    continue
+                state = self._measured(backend, state)
+                record, state = self._run_subtask(subtask, state, backend, writer)
+                records.append(record)
+                if record.status != "ok":
+                    status = "planning_failed" if record.status == "planning_failed" else "fault"
+                    message = f"subtask {subtask.name}: {record.message}"
+        except KeyboardInterrupt:
+            status, message = "interrupted", "interrupted by the operator (Ctrl-C)"
+        finally:
+            if writer is not None:
+                reason = message or "run completed"
+                log_status: Any = {"ok": "ok", "interrupted": "interrupted"}.get(status, "fault")
+                writer.close(reason, status=log_status)
+        return RunResult(
+            status,
+            tuple(records),
+            self.log_path,
+            time.perf_counter() - began,
+            backend.state().time,
+            message,
+        )
+
+    def _open_log(self, state: WorldState, backend: Backend) -> RunLogWriter | None:
+        if self.log_path is None:
+            return None
+        writer = RunLogWriter(
+            self.log_path, operation=self.compiled.name, seed=self._seed(), robot=self.robot.name
+        )
+        source = Path(self.compiled.file)
+        if source.is_file():
+            writer.attach_operation(source.read_text(encoding="utf-8"), source.name)
+        writer.attach_compiled(to_json(self.compiled))
+        writer.attach_robot(self.robot)
+        measured = backend.state()
+        writer.write_scene(measured.time, scene_entities(self.robot, state))
+        writer.write_state(
+            measured.time, self.tree, measured.q, self.robot.joint_names, state_objects(measured)
+        )
+        return writer
+
+    # ---------------------------------------------------------------------- one subtask
+
+    def _run_subtask(
+        self,
+        subtask: CompiledSubtask,
+        state: WorldState,
+        backend: Backend,
+        writer: RunLogWriter | None,
+    ) -> tuple[SubtaskRecord, WorldState]:
+        clock = backend.state().time
+        if writer is not None:
+            writer.write_subtask(clock, subtask.name, subtask.index, "start", "running")
+        self._report(subtask, "planning")
+        plan = self.planner.plan_subtask(subtask, state)
+        if plan.outcome != "ok":
+            record = SubtaskRecord(
+                subtask.index,
+                subtask.name,
+                subtask.kind,
+                "planning_failed",
+                plan.seconds,
+                message=plan.message,
+            )
+            if writer is not None:
+                writer.write_log(clock, f"planning {subtask.name} failed: {plan.message}", "error")
+                writer.write_subtask(
+                    clock, subtask.name, subtask.index, "end", "error", plan.message or ""
+                )
+            return record, state
+        self._report(subtask, "executing")
+        worst = [0.0, 0.0]
+        executed = 0.0
+        world = self.planner.collision_world(subtask, state)
+        path_subtask = self.planner.path_source(subtask)
+        for segment in plan.segments:
+            trajectory = segment.trajectory
+            assert trajectory is not None
+            if writer is not None:
+                writer.write_plan(backend.state().time, subtask.name, trajectory)
+            began = time.perf_counter()
+
+            def collides(q: FloatArray) -> str | None:
+                if not world.in_collision(q):
+                    return None
+                contacts = world.contacts(q)
+                return f"{contacts[0].a} with {contacts[0].b}" if contacts else "collision"
+
+            result = backend.execute(trajectory, subtask=subtask.name, collision_check=collides)
+            executed += trajectory.duration
+            self._pace(trajectory.duration, began)
+            if writer is not None:
+                writer.write_execution(
+                    result, self.tree, self.robot.joint_names, rate=self.options.log_rate
+                )
+            if path_subtask is not None:
+                self._check_path(path_subtask, state, result, writer, worst)
+            if result.fault is not None:
+                return self._faulted(
+                    subtask, plan.seconds, executed, worst, result.fault, writer
+                ), state
+        self._report(subtask, "acting")
+        fault = self._act(subtask, state, backend)
+        if fault is not None:
+            if writer is not None:
+                writer.write_fault(fault)
+            return self._faulted(subtask, plan.seconds, executed, worst, fault, writer), state
+        state = self.planner.apply(subtask, self._measured(backend, state), backend.state().q)
+        state = self._measured(backend, state)
+        measured = backend.state()
+        if writer is not None:
+            writer.write_checkpoint(subtask.index, subtask.name, measured)
+            writer.write_subtask(
+                measured.time, subtask.name, subtask.index, "end", "ok", duration=executed
+            )
+        self._report(subtask, "done")
+        return SubtaskRecord(
+            subtask.index,
+            subtask.name,
+            subtask.kind,
+            "ok",
+            plan.seconds,
+            executed,
+            worst[0],
+            worst[1],
+        ), state
+
+    def _faulted(
+        self,
+        subtask: CompiledSubtask,
+        plan_seconds: float,
+        executed: float,
+        worst: list[float],
+        fault: Fault,
+        writer: RunLogWriter | None,
+    ) -> SubtaskRecord:
+        if writer is not None:
+            writer.write_subtask(
+                fault.time, subtask.name, subtask.index, "end", "fault", fault.message, executed
+            )
+        return SubtaskRecord(
+            subtask.index,
+            subtask.name,
+            subtask.kind,
+            "fault",
+            plan_seconds,
+            executed,
+            worst[0],
+            worst[1],
+            f"{fault.kind} fault: {fault.message}",
+        )
+
+    def _act(self, subtask: CompiledSubtask, state: WorldState, backend: Backend) -> Fault | None:
+        """Send a subtask's action to the backend (a fault if it fails)."""
+        action = subtask.action or {}
+        if "dock" in action or "gripper" in action:
+            name = str(action.get("dock") or action.get("gripper"))
+            command: Any = "close" if "dock" in action else action["command"]
+            effector = resolve_effector(self.robot.folder, name)
+            link = effector[1].tip if effector is not None else name
+            return backend.gripper(link, command, subtask=subtask.name).fault
+        if "grasp" in action:
+            result = backend.gripper(str(action["grasp"]), "close", subtask=subtask.name)
+            if result.fault is None and str(action["object"]) not in {
+                a.object for a in backend.state().attached
+            }:
+                backend.attach(str(action["object"]), str(action["grasp"]))
+            return result.fault
+        if "release" in action:
+            backend.detach(str(action["release"]))
+        return None
+
+    def _check_path(
+        self,
+        subtask: CompiledSubtask,
+        state: WorldState,
+        result: ExecutionResult,
+        writer: RunLogWriter | None,
+        worst: list[float],
+    ) -> None:
+        """Path-stack violations on the measured samples, at the log rate."""
+        kin = self.planner.kin
+        kin.update(state.q)
+        globals_, relatives = resolve_stack(subtask.path_stack, state, kin, self.planner.folder)
+        constraints = (*globals_, *relatives)
+        if not constraints or len(result.times) == 0:
+            return
+        step = max(1, round(self.options.simulation.rate / self.options.log_rate))
+        indices = sorted({*range(0, len(result.times), step), len(result.times) - 1})
+        for i in indices:
+            kin.update(result.q[i])
+            errors = []
+            for c in constraints:
+                position, orientation = violations(kin, c)
+                worst[0], worst[1] = max(worst[0], position), max(worst[1], orientation)
+                errors.append(ConstraintError(f"{c.name} position", position, 0.0, "m"))
+                errors.append(ConstraintError(f"{c.name} orientation", orientation, 0.0, "rad"))
+            if writer is not None:
+                writer.write_constraints(float(result.times[i]), subtask.name, errors)
+
+    def _pace(self, duration: float, began: float) -> None:
+        if self.options.realtime:
+            remaining = duration - (time.perf_counter() - began)
+            if remaining > 0 and math.isfinite(remaining):
+                time.sleep(remaining)
+
+    def _report(self, subtask: CompiledSubtask, phase: str) -> None:
+        if self.progress is not None:
+            self.progress(subtask, phase)

@@ -1,0 +1,179 @@
+"""The runner on a small R2 operation: log contents, a fault mid-run, resume, interruption."""
+
+from __future__ import annotations
+
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from r2op.compile.compiler import CompiledOperation, compile_file
+from r2op.robot.model import Robot
+from r2op.run.log import iter_messages, last_checkpoint, read_log
+from r2op.run.runner import Runner, RunOptions, RunResult
+from r2op.spec.load import LoadResult
+
+REPO = Path(__file__).resolve().parents[3]
+
+OPERATION = """\
+version: 1
+name: small-run
+robot: r2c6
+scene: scenes/argos_mockup.yaml
+start:
+  pose: stow
+  attach: {link: r2/left_leg/gripper/tip, to: handrail_1/grasp}
+defaults:
+  planner: {time_limit: 10.0, seed: 3}
+subtasks:
+  - name: reach-1
+    fixed: [r2/left_leg/gripper/tip]
+    goal:
+      - frame: r2/right_palm
+        relative_to: r2/waist_center
+        target: {xyz: [0.34, 0.36, -0.18]}
+        position: {sphere: 0.03}
+  - name: grab-far-bag
+    action: {grasp: r2/right_palm, object: ctb}
+  - name: reach-2
+    fixed: [r2/left_leg/gripper/tip]
+    goal:
+      - frame: r2/right_palm
+        relative_to: r2/waist_center
+        target: {xyz: [0.32, 0.40, -0.14]}
+        position: {sphere: 0.03}
+"""
+
+
+@pytest.fixture(scope="module")
+def operation(tmp_path_factory: pytest.TempPathFactory) -> tuple[CompiledOperation, LoadResult]:
+    folder = tmp_path_factory.mktemp("op")
+    shutil.copytree(REPO / "operations" / "scenes", folder / "scenes")
+    path = folder / "small.yaml"
+    path.write_text(OPERATION)
+    result = compile_file(path)
+    assert result.compiled is not None and result.report is not None, result.diagnostics
+    return result.compiled, result.report.load
+
+
+@pytest.fixture(scope="module")
+def robot() -> Robot:
+    return Robot.load("r2c6")
+
+
+@pytest.fixture(scope="module")
+def faulted_run(
+    operation: tuple[CompiledOperation, LoadResult],
+    robot: Robot,
+    tmp_path_factory: pytest.TempPathFactory,
+) -> tuple[Path, RunResult]:
+    log = tmp_path_factory.mktemp("logs") / "run.mcap"
+    compiled, load = operation
+    result = Runner(compiled, load, robot, log=log).run()
+    return log, result
+
+
+def test_a_failed_grasp_stops_the_run_with_a_readable_log(
+    faulted_run: tuple[Path, RunResult],
+) -> None:
+    log, result = faulted_run
+    assert result.status == "fault"
+    records = {r.name: r.status for r in result.records}
+    assert records == {"reach-1": "ok", "grab-far-bag": "fault", "reach-2": "skipped"}
+    summary = read_log(log)
+    assert summary.complete
+    assert [(s.name, s.status) for s in summary.subtasks] == [
+        ("reach-1", "ok"),
+        ("grab-far-bag", "fault"),
+    ]
+    assert summary.faults and summary.faults[0]["kind"] == "grasp"
+    assert summary.stop is not None and "grab-far-bag" in summary.stop["message"]
+    names = {a.name for a in summary.attachments}
+    assert {"small.yaml", "compiled.json", "r2c6.urdf"} <= names
+
+
+def test_the_log_holds_the_motion_message_by_message(faulted_run: tuple[Path, RunResult]) -> None:
+    log, result = faulted_run
+    topics = read_log(log).topics
+    for topic in (
+        "/tf",
+        "/tf_static",
+        "/joint_states",
+        "/scene",
+        "/r2op/plan",
+        "/r2op/constraints",
+        "/r2op/subtask",
+        "/r2op/checkpoint",
+        "/r2op/fault",
+    ):
+        assert topics.get(topic, 0) > 0, topic
+    plans = [m.data for m in iter_messages(log, ["/r2op/plan"])]
+    assert len(plans) == 1 and plans[0]["subtask"] == "reach-1"
+    times = [m.time for m in iter_messages(log)]
+    assert times == sorted(times)
+    executed = result.records[0].executed_seconds
+    assert executed == pytest.approx(plans[0]["times"][-1])
+
+
+def test_the_fixed_foot_holds_on_the_measured_samples(faulted_run: tuple[Path, RunResult]) -> None:
+    log, _ = faulted_run
+    worst = {
+        e["name"]: e["value"]
+        for m in iter_messages(log, ["/r2op/constraints"])
+        for e in m.data["errors"]
+    }
+    assert worst, "no constraint errors were logged"
+    fixed = [v for k, v in worst.items() if k.startswith("fixed")]
+    assert fixed and max(fixed) == 0.0  # outside-the-volume distance
+
+
+def test_resume_continues_from_the_recorded_state(
+    faulted_run: tuple[Path, RunResult],
+    operation: tuple[CompiledOperation, LoadResult],
+    robot: Robot,
+    tmp_path: Path,
+) -> None:
+    log, _ = faulted_run
+    checkpoint = last_checkpoint(log)
+    assert checkpoint is not None and checkpoint["subtask"] == "reach-1"
+    compiled, load = operation
+    resumed = Runner(
+        compiled, load, robot, RunOptions(first="reach-2"), log=tmp_path / "resumed.mcap"
+    ).run(resume=log)
+    assert resumed.status == "ok", resumed.message
+    statuses = [r.status for r in resumed.records]
+    assert statuses == ["skipped", "skipped", "ok"]
+    plan = next(m.data for m in iter_messages(tmp_path / "resumed.mcap", ["/r2op/plan"]))
+    np.testing.assert_allclose(plan["q"][0], checkpoint["q"], atol=1e-9)
+
+
+@pytest.mark.slow
+def test_ctrl_c_closes_the_log_and_says_how_to_resume(tmp_path: Path) -> None:
+    shutil.copytree(REPO / "operations" / "scenes", tmp_path / "scenes")
+    path = tmp_path / "small.yaml"
+    grasp = "  - name: grab-far-bag\n    action: {grasp: r2/right_palm, object: ctb}\n"
+    path.write_text(OPERATION.replace(grasp, ""))
+    log = tmp_path / "run.mcap"
+    script = shutil.which("r2op")
+    command = [script] if script else [sys.executable, "-m", "r2op.cli"]
+    process = subprocess.Popen(
+        [*command, "run", str(path), "--log", str(log), "--realtime"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (log.exists() and last_checkpoint(log)):
+        time.sleep(0.2)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 130, stderr
+    assert "--resume" in stderr and "Traceback" not in stderr
+    summary = read_log(log)
+    assert summary.complete and summary.stop is not None
+    assert summary.stop["status"] == "interrupted"
