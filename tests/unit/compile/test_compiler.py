@@ -35,7 +35,7 @@ def _at_repo(monkeypatch: pytest.MonkeyPatch) -> None:
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
 def test_examples_compile_to_their_golden_output(path: Path) -> None:
     text = to_yaml(_compiled(path))
-    golden = GOLDEN / f"{path.stem}.compiled.yaml"
+    golden = GOLDEN / f"{path.parent.name}-{path.stem}.compiled.yaml"
     if os.environ.get("R2OP_UPDATE_GOLDEN") == "1":
         golden.write_text(text, encoding="utf-8")
     assert golden.is_file(), f"no golden file; run with R2OP_UPDATE_GOLDEN=1 to write {golden}"

@@ -547,12 +547,12 @@ subtasks:
     orientation: [0.005, 0.005, 0.005]
     source: tests/corpus/valid/ctb_retrieval.yaml:106:38
   joint_goal:
-    r2/left_arm/joint0: 0.0
-    r2/left_arm/joint1: -0.2
-    r2/left_arm/joint2: -1.6
-    r2/left_arm/joint3: -1.9
+    r2/left_arm/joint0: 0.367
+    r2/left_arm/joint1: -0.673
+    r2/left_arm/joint2: -1.178
+    r2/left_arm/joint3: -1.884
     r2/left_arm/joint4: 0.0
-    r2/left_arm/wrist/pitch: 0.0
+    r2/left_arm/wrist/pitch: 0.002
     r2/left_arm/wrist/yaw: 0.0
     r2/left_leg/joint0: 0.0
     r2/left_leg/joint1: 0.0
@@ -561,12 +561,12 @@ subtasks:
     r2/left_leg/joint4: 0.0
     r2/left_leg/joint5: 1.2
     r2/left_leg/joint6: 0.0
-    r2/right_arm/joint0: 0.0
-    r2/right_arm/joint1: -0.2
-    r2/right_arm/joint2: 1.6
-    r2/right_arm/joint3: -1.9
-    r2/right_arm/joint4: 0.0
-    r2/right_arm/wrist/pitch: 0.0
+    r2/right_arm/joint0: -0.367
+    r2/right_arm/joint1: -0.673
+    r2/right_arm/joint2: 1.178
+    r2/right_arm/joint3: -1.884
+    r2/right_arm/joint4: -0.0
+    r2/right_arm/wrist/pitch: 0.002
     r2/right_arm/wrist/yaw: 0.0
     r2/right_leg/joint0: 0.0
     r2/right_leg/joint1: 0.0

@@ -134,33 +134,33 @@ subtasks:
     orientation: [0.017453292519943295, 0.017453292519943295, .inf]
     source: tests/corpus/valid/upper_body_reach.yaml:28:12
   joint_goal:
-    r2/left_arm/joint0: 0.3
-    r2/left_arm/joint1: -0.6
-    r2/left_arm/joint2: -1.9
-    r2/left_arm/joint3: -1.3
+    r2/left_arm/joint0: -0.37
+    r2/left_arm/joint1: -0.601
+    r2/left_arm/joint2: -0.968
+    r2/left_arm/joint3: -1.828
     r2/left_arm/joint4: 0.0
-    r2/left_arm/wrist/pitch: 0.0
+    r2/left_arm/wrist/pitch: 0.014
     r2/left_arm/wrist/yaw: 0.0
     r2/left_leg/joint0: 0.0
-    r2/left_leg/joint1: -0.3
+    r2/left_leg/joint1: 0.0
     r2/left_leg/joint2: 0.0
-    r2/left_leg/joint3: 0.8
+    r2/left_leg/joint3: 1.2
     r2/left_leg/joint4: 0.0
-    r2/left_leg/joint5: 0.8
+    r2/left_leg/joint5: 1.2
     r2/left_leg/joint6: 0.0
-    r2/right_arm/joint0: -0.3
-    r2/right_arm/joint1: -0.6
-    r2/right_arm/joint2: 1.9
-    r2/right_arm/joint3: -1.3
-    r2/right_arm/joint4: 0.0
-    r2/right_arm/wrist/pitch: 0.0
+    r2/right_arm/joint0: 0.37
+    r2/right_arm/joint1: -0.601
+    r2/right_arm/joint2: 0.968
+    r2/right_arm/joint3: -1.828
+    r2/right_arm/joint4: -0.0
+    r2/right_arm/wrist/pitch: 0.014
     r2/right_arm/wrist/yaw: 0.0
     r2/right_leg/joint0: 0.0
-    r2/right_leg/joint1: -0.3
+    r2/right_leg/joint1: 0.0
     r2/right_leg/joint2: 0.0
-    r2/right_leg/joint3: 0.8
+    r2/right_leg/joint3: 1.2
     r2/right_leg/joint4: 0.0
-    r2/right_leg/joint5: 0.8
+    r2/right_leg/joint5: 1.2
     r2/right_leg/joint6: 0.0
     r2/waist/joint0: 0.0
   pose_goal: ready
