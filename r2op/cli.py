@@ -26,6 +26,7 @@ class ExitCode(enum.IntEnum):
     USAGE = 2  # bad arguments, a file that does not exist, an unknown robot given directly
     PLANNING_FAILED = 3
     EXECUTION_FAULT = 4
+    INTERNAL = 70  # a bug of r2op (reported, never a traceback); the run log is closed
     INTERRUPTED = 130  # Ctrl-C: the robot stopped, the log closed
 
 
@@ -284,7 +285,11 @@ def run(
     errors.print(f"[bold red]stopped:[/] {outcome.message}")
     if done is not None:
         errors.print(f"completed up to {done.name!r}; to continue: {hint}")
-    codes = {"planning_failed": ExitCode.PLANNING_FAILED, "interrupted": ExitCode.INTERRUPTED}
+    codes = {
+        "planning_failed": ExitCode.PLANNING_FAILED,
+        "interrupted": ExitCode.INTERRUPTED,
+        "error": ExitCode.INTERNAL,
+    }
     _exit(codes.get(outcome.status, ExitCode.EXECUTION_FAULT))
 
 
@@ -395,8 +400,15 @@ def robot_gen_acm(
 
 
 def main() -> None:
-    """Entry point of the ``r2op`` console script."""
-    app()
+    """Entry point of the ``r2op`` console script: no traceback reaches the user."""
+    try:
+        app()
+    except Exception as error:  # a bug of r2op, not of the operation
+        errors.print(
+            f"[bold red]internal error:[/] {type(error).__name__}: {error}\n"
+            "this is a bug of r2op; please report it with the command and the operation file"
+        )
+        raise SystemExit(int(ExitCode.INTERNAL)) from None
 
 
 if __name__ == "__main__":

@@ -22,7 +22,12 @@ from r2op.check.diagnostics import Diagnostic, Severity, Span
 from r2op.check.validate import ValidationReport, validate_file
 from r2op.compile.root import RootChoice, choose_root
 from r2op.compile.sort import WORLD, ConstraintOrder, frame_graph, sort_constraints
-from r2op.compile.stacks import ConstraintEntry, SubtaskConstraints, resolve_effector
+from r2op.compile.stacks import (
+    ConstraintEntry,
+    SubtaskConstraints,
+    WaypointGoal,
+    resolve_effector,
+)
 from r2op.robot.folder import RobotFolder
 from r2op.spec.models import (
     DockAction,
@@ -68,11 +73,20 @@ class StackEntry:
 
 @dataclass(frozen=True)
 class WaypointStep:
-    """One goal of an expanded waypoint sequence."""
+    """One goal of an expanded waypoint sequence.
+
+    Attributes:
+        index: position in the sequence, from 0.
+        contact: the set's ``allow`` links may touch the object from this waypoint on.
+        goal_stack: the path stack plus this waypoint's goal, sorted.
+        acm: the ACM in force while moving to this waypoint: the subtask's, plus the
+            contact allowances of this and every earlier contact waypoint.
+    """
 
     index: int
     contact: bool
     goal_stack: tuple[StackEntry, ...]
+    acm: tuple[AcmRule, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -194,9 +208,8 @@ def compile_report(report: ValidationReport) -> CompileResult:
                     "robot free-floating in its robot.yaml",
                 )
             )
-        for step in item.waypoints:
-            if step.contact:
-                acm.extend(_waypoint_allowances(stacks, step.index))
+        if item.waypoints:  # contact allowances stay in force after the sequence
+            acm = list(item.waypoints[-1].acm)
         compiled.append(item)
     ordered = tuple(sorted(dict.fromkeys(diagnostics)))
     if any(d.severity is Severity.ERROR for d in ordered):
@@ -280,7 +293,12 @@ def _compile_motion(
     path_stack = _stack(graph, root.root, path)
     goal_stack = _stack(graph, root.root, (*path, *stacks.goal)) if stacks.goal else path_stack
     waypoints = tuple(
-        WaypointStep(w.index, w.contact, _stack(graph, root.root, (*path, *w.goal)))
+        WaypointStep(
+            w.index,
+            w.contact,
+            _stack(graph, root.root, (*path, *w.goal)),
+            (*acm, *_waypoint_allowances(stacks.name, w)),
+        )
         for w in stacks.waypoint_goals
     )
     return CompiledSubtask(
@@ -386,10 +404,9 @@ def _start_allowances(robot: RobotFolder, operation: Operation) -> list[AcmRule]
     return [("allow", pattern, target, "start attach") for pattern in patterns]
 
 
-def _waypoint_allowances(stacks: SubtaskConstraints, index: int) -> list[AcmRule]:
-    step = next(w for w in stacks.waypoint_goals if w.index == index)
-    why = f"contact waypoint {index} of subtask {stacks.name}"
-    return [("allow", link, obj, why) for link, obj in step.allow]
+def _waypoint_allowances(subtask: str, step: WaypointGoal) -> tuple[AcmRule, ...]:
+    why = f"contact waypoints of subtask {subtask}"
+    return tuple(("allow", link, obj, why) for link, obj in step.allow)
 
 
 # --- output -----------------------------------------------------------------------------------

@@ -102,10 +102,14 @@ class OperationPlan:
         return next((s for s in self.subtasks if s.outcome == "failed"), None)
 
 
-def acm_of(robot: Robot, subtask: CompiledSubtask) -> AllowedCollisionMatrix:
-    """The robot's disabled pairs with the subtask's ACM changes applied in order."""
+def acm_of(
+    robot: Robot, subtask: CompiledSubtask, step: int | None = None
+) -> AllowedCollisionMatrix:
+    """The robot's disabled pairs with the subtask's ACM changes applied in order (those of
+    waypoint ``step`` of a waypoint sequence, contact allowances included)."""
     acm = AllowedCollisionMatrix.from_pairs(robot.description.disabled_collisions)
-    for verdict, a, b, _ in subtask.acm:
+    rules = subtask.waypoints[step].acm if step is not None else subtask.acm
+    for verdict, a, b, _ in rules:
         acm = acm.allow(a, b) if verdict == "allow" else acm.forbid(a, b)
     return acm
 
@@ -189,13 +193,16 @@ class SubtaskPlanner:
             space=space,
         )
 
-    def collision_world(self, subtask: CompiledSubtask, state: WorldState) -> CollisionWorld:
-        """The robot and objects of ``state`` with the subtask's ACM and held objects attached."""
+    def collision_world(
+        self, subtask: CompiledSubtask, state: WorldState, step: int | None = None
+    ) -> CollisionWorld:
+        """The robot and objects of ``state`` with the subtask's ACM (of waypoint ``step``)
+        and the held objects attached."""
         self.kin.update(state.q)
         world = CollisionWorld(
             self.robot,
             state.collision_objects(self.folder, self.kin),
-            acm_of(self.robot, subtask),
+            acm_of(self.robot, subtask, step),
         )
         for name, held in state.held.items():
             if name in world.objects:
@@ -250,13 +257,28 @@ class SubtaskPlanner:
         stacks = [w.goal_stack for w in subtask.waypoints] or [subtask.goal_stack]
         results: list[PlanResult] = []
         for k, stack in enumerate(stacks):
-            result = plan(self._problem(subtask, state, stack, world), options)
+            if subtask.waypoints:
+                world.set_acm(acm_of(self.robot, subtask, k))
+            result = self._attempts(subtask, self._problem(subtask, state, stack, world), options)
             results.append(result)
             if result.status != "ok" or result.trajectory is None:
                 where = f" (waypoint {k})" if subtask.waypoints else ""
                 return results, f"{result.status}{where}: {result.message}"
             state = state.with_q(np.array(result.trajectory.q[-1]))
         return results, None
+
+    @staticmethod
+    def _attempts(
+        subtask: CompiledSubtask, problem: PlanningProblem, options: PlannerOptions
+    ) -> PlanResult:
+        """Plan, and plan again with other seeds up to the subtask's ``planner.attempts``."""
+        attempts = max(1, int(subtask.planner.get("attempts", 1)))
+        result = plan(problem, options)
+        for attempt in range(1, attempts):
+            if result.status == "ok" or result.status == "start_invalid":
+                break
+            result = plan(problem, replace(options, seed=options.seed + 1000 * attempt))
+        return result
 
     def _plan_action(
         self, subtask: CompiledSubtask, state: WorldState
@@ -295,7 +317,7 @@ class SubtaskPlanner:
             docking, state, previous.path_stack, world, [target], joints, floating_base=False
         )
         options = self._options(subtask, previous.path_stack)
-        result = plan(replace(problem, joint_goal=None), options)
+        result = self._attempts(subtask, replace(problem, joint_goal=None), options)
         if result.status != "ok":
             return [result], f"dock {result.status}: {result.message}"
         return [result], None

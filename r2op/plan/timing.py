@@ -68,6 +68,9 @@ def _distinct(points: FloatArray) -> FloatArray:
     return points[keep]
 
 
+_SLOWDOWN_MARGIN = 1.002
+
+
 def _sample_times(duration: float, rate: float) -> FloatArray:
     times = np.arange(0.0, duration, 1.0 / rate)
     if duration - times[-1] > 1e-9:
@@ -120,7 +123,9 @@ def _toppra(
         )
         if ratio <= 1.0:
             break
-        slowdown *= ratio * (1.0 + 1e-6)
+        # A little more than the ratio: the peak sample shifts as the motion slows, and a
+        # factor of exactly the ratio can creep towards 1 without reaching it.
+        slowdown *= ratio * _SLOWDOWN_MARGIN
     else:
         raise RuntimeError(f"toppra's timing exceeds the limits by {ratio:.3g}× after slowing")
     x[-1] = points[-1]

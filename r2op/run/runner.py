@@ -25,7 +25,7 @@ from r2op.compile.compiler import CompiledOperation, CompiledSubtask
 from r2op.compile.output import to_json
 from r2op.compile.stacks import resolve_effector
 from r2op.plan.constraints import violations
-from r2op.plan.operation import SubtaskPlanner
+from r2op.plan.operation import SubtaskPlanner, acm_of
 from r2op.plan.planner import PlannerOptions
 from r2op.plan.resolve import resolve_stack
 from r2op.robot.model import Robot
@@ -52,7 +52,7 @@ from r2op.spec.load import LoadResult
 
 FloatArray = npt.NDArray[np.float64]
 RecordStatus = Literal["ok", "planning_failed", "fault", "skipped"]
-RunStatus = Literal["ok", "planning_failed", "fault", "interrupted"]
+RunStatus = Literal["ok", "planning_failed", "fault", "interrupted", "error"]
 
 
 @dataclass(frozen=True)
@@ -110,7 +110,8 @@ class RunResult:
     """The outcome of a run.
 
     Attributes:
-        status: ``ok``, ``planning_failed``, ``fault`` or ``interrupted``.
+        status: ``ok``, ``planning_failed``, ``fault``, ``interrupted`` or ``error`` (a bug of
+            r2op, reported with the log closed).
         records: one per subtask, in order.
         log: the run log written, if any.
         wall_seconds: wall time of the whole run [s].
@@ -307,10 +308,14 @@ class Runner:
                     message = f"subtask {subtask.name}: {record.message}"
         except KeyboardInterrupt:
             status, message = "interrupted", "interrupted by the operator (Ctrl-C)"
+        except Exception as error:  # a bug of r2op: stop the robot, keep the log
+            status, message = "error", f"internal error: {type(error).__name__}: {error}"
         finally:
             if writer is not None:
                 reason = message or "run completed"
-                log_status: Any = {"ok": "ok", "interrupted": "interrupted"}.get(status, "fault")
+                log_status: Any = {"ok": "ok", "interrupted": "interrupted", "error": "error"}.get(
+                    status, "fault"
+                )
                 writer.close(reason, status=log_status)
         return RunResult(
             status,
@@ -373,7 +378,9 @@ class Runner:
         executed = 0.0
         world = self.planner.collision_world(subtask, state)
         path_subtask = self.planner.path_source(subtask)
-        for segment in plan.segments:
+        for k, segment in enumerate(plan.segments):
+            if subtask.waypoints:
+                world.set_acm(acm_of(self.robot, subtask, k))
             trajectory = segment.trajectory
             assert trajectory is not None
             if writer is not None:
@@ -405,8 +412,7 @@ class Runner:
             if writer is not None:
                 writer.write_fault(fault)
             return self._faulted(subtask, plan.seconds, executed, worst, fault, writer), state
-        state = self.planner.apply(subtask, self._measured(backend, state), backend.state().q)
-        state = self._measured(backend, state)
+        state = self._measured(backend, state)  # what is held now, as the robot reports it
         measured = backend.state()
         if writer is not None:
             writer.write_checkpoint(subtask.index, subtask.name, measured)
