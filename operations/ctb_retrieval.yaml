@@ -19,7 +19,7 @@ start:
 defaults:
   planner: {time_limit: 10.0, seed: 1}
   workspace: {center: r2/waist_center, size: [3.0, 3.0, 3.0]}
-  fixed_tolerance: {position: 0.001, orientation: 0.005}
+  fixed_tolerance: {position: 0.001, orientation: 0.01}   # a gripper on a round bar yields a little
 
 constraints:
   argos:                                  # the gravity-offload gimbal: torso roll and pitch

@@ -36,6 +36,7 @@ from r2op.run.backend import (
     SimObject,
     SimulatedR2,
     SimulationOptions,
+    roll_pitch,
 )
 from r2op.run.log import (
     ConstraintError,
@@ -245,6 +246,8 @@ class Runner:
 
     def _backend(self, state: WorldState, checkpoint: dict[str, Any] | None) -> Backend:
         options = replace(self.options.simulation, seed=self._seed())
+        self.planner.kin.update(state.q)  # the gimbal is level at the operation's start
+        self._level = self.planner.kin.pose(options.gimbal_frame)[:3, :3]
         if checkpoint is None:
             sim = SimulatedR2(self.robot, state.q, sim_objects(state), options)
             attach = self.compiled.operation.start.attach
@@ -400,8 +403,7 @@ class Runner:
                 writer.write_execution(
                     result, self.tree, self.robot.joint_names, rate=self.options.log_rate
                 )
-            if path_subtask is not None:
-                self._check_path(path_subtask, state, result, writer, worst)
+            self._check_path(subtask.name, path_subtask, state, result, writer, worst)
             if result.fault is not None:
                 return self._faulted(
                     subtask, plan.seconds, executed, worst, result.fault, writer
@@ -478,31 +480,43 @@ class Runner:
 
     def _check_path(
         self,
-        subtask: CompiledSubtask,
+        label: str,
+        subtask: CompiledSubtask | None,
         state: WorldState,
         result: ExecutionResult,
         writer: RunLogWriter | None,
         worst: list[float],
     ) -> None:
-        """Path-stack violations on the measured samples, at the log rate."""
+        """Path-stack violations and the gimbal's tilt on the measured samples (log rate).
+
+        Constraint errors are distances outside the volume [m] and beyond the tolerance
+        [rad] (0 = satisfied); ``argos tilt`` is the torso's roll/pitch from level [rad]
+        against the gimbal's safety band.
+        """
         kin = self.planner.kin
         kin.update(state.q)
-        globals_, relatives = resolve_stack(subtask.path_stack, state, kin, self.planner.folder)
-        constraints = (*globals_, *relatives)
-        if not constraints or len(result.times) == 0:
+        constraints: tuple[Any, ...] = ()
+        if subtask is not None:
+            globals_, relatives = resolve_stack(subtask.path_stack, state, kin, self.planner.folder)
+            constraints = (*globals_, *relatives)
+        if len(result.times) == 0:
             return
+        simulation = self.options.simulation
         step = max(1, round(self.options.simulation.rate / self.options.log_rate))
         indices = sorted({*range(0, len(result.times), step), len(result.times) - 1})
         for i in indices:
             kin.update(result.q[i])
-            errors = []
+            tilt = roll_pitch(kin.pose(simulation.gimbal_frame)[:3, :3], self._level)
+            errors = [
+                ConstraintError("argos tilt", math.hypot(*tilt), simulation.safety_band, "rad")
+            ]
             for c in constraints:
                 position, orientation = violations(kin, c)
                 worst[0], worst[1] = max(worst[0], position), max(worst[1], orientation)
                 errors.append(ConstraintError(f"{c.name} position", position, 0.0, "m"))
                 errors.append(ConstraintError(f"{c.name} orientation", orientation, 0.0, "rad"))
             if writer is not None:
-                writer.write_constraints(float(result.times[i]), subtask.name, errors)
+                writer.write_constraints(float(result.times[i]), label, errors)
 
     def _pace(self, duration: float, began: float) -> None:
         if self.options.realtime:

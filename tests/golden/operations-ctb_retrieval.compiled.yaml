@@ -24,7 +24,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:39:13
   - level: 1
     kind: relative
@@ -47,7 +47,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:39:13
   - level: 1
     kind: global
@@ -135,7 +135,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:65:13
   - level: 1
     kind: global
@@ -147,7 +147,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:65:38
   - level: 2
     kind: relative
@@ -186,7 +186,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:65:13
     - level: 2
       kind: global
@@ -198,7 +198,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:65:38
     - level: 3
       kind: relative
@@ -236,7 +236,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:65:13
     - level: 2
       kind: global
@@ -248,7 +248,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:65:38
     - level: 3
       kind: relative
@@ -286,7 +286,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:65:13
     - level: 2
       kind: global
@@ -298,7 +298,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:65:38
     - level: 3
       kind: relative
@@ -344,7 +344,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:71:13
   - level: 1
     kind: global
@@ -356,7 +356,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:71:38
   - level: 2
     kind: relative
@@ -395,7 +395,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:71:13
     - level: 2
       kind: global
@@ -407,7 +407,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:71:38
     - level: 3
       kind: relative
@@ -445,7 +445,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:71:13
     - level: 2
       kind: global
@@ -457,7 +457,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:71:38
     - level: 3
       kind: relative
@@ -540,7 +540,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:81:13
   - level: 1
     kind: global
@@ -552,7 +552,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:81:38
   - level: 2
     kind: relative
@@ -588,7 +588,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:81:13
   - level: 2
     kind: global
@@ -600,7 +600,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:81:38
   - level: 3
     kind: relative
@@ -664,7 +664,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:96:64
   - level: 1
     kind: global
@@ -676,7 +676,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:96:13
   - level: 2
     kind: global
@@ -688,7 +688,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:96:38
   - level: 3
     kind: relative
@@ -714,7 +714,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:96:64
     - level: 1
       kind: global
@@ -726,7 +726,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:96:13
     - level: 2
       kind: global
@@ -738,7 +738,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:96:38
     - level: 3
       kind: relative
@@ -776,7 +776,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:96:64
     - level: 1
       kind: global
@@ -788,7 +788,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:96:13
     - level: 2
       kind: global
@@ -800,7 +800,7 @@ subtasks:
       target: captured at subtask start
       position:
         sphere: 0.001
-      orientation: [0.005, 0.005, 0.005]
+      orientation: [0.01, 0.01, 0.01]
       source: operations/ctb_retrieval.yaml:96:38
     - level: 3
       kind: relative
@@ -877,7 +877,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:102:13
   - level: 1
     kind: global
@@ -889,7 +889,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:102:38
   - level: 2
     kind: relative
@@ -937,7 +937,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:102:13
   - level: 2
     kind: global
@@ -949,7 +949,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/ctb_retrieval.yaml:102:38
   - level: 3
     kind: relative

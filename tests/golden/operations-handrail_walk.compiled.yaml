@@ -24,7 +24,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:48:13
   - level: 1
     kind: relative
@@ -47,7 +47,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:48:13
   - level: 1
     kind: global
@@ -151,7 +151,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:68:13
   - level: 1
     kind: relative
@@ -174,7 +174,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:68:13
   - level: 1
     kind: global
@@ -234,7 +234,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:77:13
   - level: 1
     kind: relative
@@ -257,7 +257,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:77:13
   - level: 1
     kind: global
@@ -372,7 +372,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:99:13
   - level: 1
     kind: relative
@@ -395,7 +395,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:99:13
   - level: 1
     kind: global
@@ -458,7 +458,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:108:13
   - level: 1
     kind: relative
@@ -481,7 +481,7 @@ subtasks:
     target: captured at subtask start
     position:
       sphere: 0.001
-    orientation: [0.005, 0.005, 0.005]
+    orientation: [0.01, 0.01, 0.01]
     source: operations/handrail_walk.yaml:108:13
   - level: 1
     kind: global
