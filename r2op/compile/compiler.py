@@ -275,9 +275,11 @@ def _compile_motion(
 
     joint_goal, pose_goal = _joint_goal(robot, subtask)
     goal_entries = [*stacks.goal, *(e for w in stacks.waypoint_goals for e in w.goal)]
-    moved = _links(link_of, [f for e in goal_entries for f in (e.frame, e.base)])
+    # The goal moves its constrained frames (not the bases they are relative to) and, for a
+    # joint-space or named-pose goal, every link a goal joint drives.
+    moved = _links(link_of, [e.frame for e in goal_entries])
     if joint_goal is not None:
-        moved += _joint_children(robot, joint_goal) if pose_goal is None else [robot.torso]
+        moved += _joint_children(robot, joint_goal)
     every = [*stacks.fixed, *stacks.path, *goal_entries]
     constrained = _links(link_of, [f for e in every for f in (e.frame, e.base)])
     held = _links(link_of, [e.frame for e in stacks.fixed])

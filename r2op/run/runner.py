@@ -513,8 +513,10 @@ class Runner:
             for c in constraints:
                 position, orientation = violations(kin, c)
                 worst[0], worst[1] = max(worst[0], position), max(worst[1], orientation)
-                errors.append(ConstraintError(f"{c.name} position", position, 0.0, "m"))
-                errors.append(ConstraintError(f"{c.name} orientation", orientation, 0.0, "rad"))
+                if c.position is not None:
+                    errors.append(ConstraintError(f"{c.name} position", position, 0.0, "m"))
+                if c.orientation is not None:
+                    errors.append(ConstraintError(f"{c.name} orientation", orientation, 0.0, "rad"))
             if writer is not None:
                 writer.write_constraints(float(result.times[i]), label, errors)
 

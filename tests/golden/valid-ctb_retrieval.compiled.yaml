@@ -493,8 +493,11 @@ subtasks:
     frame: r2/left_leg/gripper/tip
     reason: held
   moving_joints: [r2/left_leg/joint6, r2/left_leg/joint5, r2/left_leg/joint4, r2/left_leg/joint3, r2/left_leg/joint2,
-    r2/left_leg/joint1, r2/left_leg/joint0, r2/waist/joint0, r2/right_leg/joint0, r2/right_leg/joint1,
-    r2/right_leg/joint2, r2/right_leg/joint3, r2/right_leg/joint4, r2/right_leg/joint5, r2/right_leg/joint6]
+    r2/left_leg/joint1, r2/left_leg/joint0, r2/waist/joint0, r2/left_arm/joint0, r2/left_arm/joint1, r2/left_arm/joint2,
+    r2/left_arm/joint3, r2/left_arm/joint4, r2/left_arm/wrist/pitch, r2/left_arm/wrist/yaw, r2/right_arm/joint0,
+    r2/right_arm/joint1, r2/right_arm/joint2, r2/right_arm/joint3, r2/right_arm/joint4, r2/right_arm/wrist/pitch,
+    r2/right_arm/wrist/yaw, r2/right_leg/joint0, r2/right_leg/joint1, r2/right_leg/joint2, r2/right_leg/joint3,
+    r2/right_leg/joint4, r2/right_leg/joint5, r2/right_leg/joint6]
   floating_base: true
   path_stack:
   - level: 0
