@@ -20,7 +20,7 @@ from r2op.check.rules import RULES
 REPO = Path(__file__).resolve().parents[2]
 CORPUS = REPO / "tests" / "corpus"
 COMMAND = r2op_command("validate")
-VALID = sorted((CORPUS / "valid").glob("*.yaml"))
+VALID = sorted((CORPUS / "valid").glob("*.yaml")) + sorted((REPO / "operations").glob("*.yaml"))
 INVALID = sorted((CORPUS / "invalid").glob("*.yaml"))
 WARNINGS = {r.code for r in RULES if r.severity is not Severity.ERROR}
 LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<sev>\w+)\[(?P<code>\w+)\] ")
@@ -42,7 +42,7 @@ def test_the_corpus_is_there() -> None:
     assert all(p.with_suffix(".expected").is_file() for p in INVALID)
 
 
-@pytest.mark.parametrize("path", VALID, ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", VALID, ids=lambda p: f"{p.parent.name}-{p.stem}")
 def test_valid(path: Path) -> None:
     done = run(path.relative_to(REPO), "--format", "concise", "--strict")
     assert (done.returncode, done.stdout, done.stderr) == (0, "", "")
