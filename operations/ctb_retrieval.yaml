@@ -98,12 +98,19 @@ subtasks:
     goal: {waypoints: ctb/left_grasp}
 
   - name: carry-bag
-    description: Lift the bag off its shelf and draw it towards the chest with both hands.
+    description: Draw the bag clear of the rack with both hands, leaning back on both feet.
+    # The waist goal makes the held foot the root: the whole body moves (both feet held,
+    # a closed chain) with the torso level and the palms in their relative pose.
     fixed: [r2/left_leg/gripper/tip, r2/right_leg/gripper/tip]
     path: [argos, hold_ctb]
     goal:
       - frame: ctb
         relative_to: rack/front
-        target: {xyz: [0.05, 0.0, 0.16]}
-        position: {box: [0.03, 0.03, 0.02]}
+        target: {xyz: [-0.25, 0.0, 0.16]}
+        position: {box: [0.05, 0.05, 0.04]}
         orientation: {tolerance: 0.15}
+      - frame: r2/waist_center
+        relative_to: rack/front
+        target: {xyz: [-0.86, 0.0, -0.31], rpy_deg: [180, 0, 0]}
+        position: {box: [0.05, 0.05, 0.05]}
+        orientation: {tolerance: [0.05, 0.05, 0.1]}

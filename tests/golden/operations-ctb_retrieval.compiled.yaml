@@ -860,12 +860,15 @@ subtasks:
   index: 7
   kind: motion
   root:
-    frame: r2/waist_center
-    reason: upper-body
-  moving_joints: [r2/right_arm/joint0, r2/right_arm/joint1, r2/right_arm/joint2, r2/right_arm/joint3,
-    r2/right_arm/joint4, r2/right_arm/wrist/pitch, r2/right_arm/wrist/yaw, r2/left_arm/joint0, r2/left_arm/joint1,
-    r2/left_arm/joint2, r2/left_arm/joint3, r2/left_arm/joint4, r2/left_arm/wrist/pitch, r2/left_arm/wrist/yaw]
-  floating_base: false
+    frame: r2/left_leg/gripper/tip
+    reason: held
+  moving_joints: [r2/left_leg/joint6, r2/left_leg/joint5, r2/left_leg/joint4, r2/left_leg/joint3, r2/left_leg/joint2,
+    r2/left_leg/joint1, r2/left_leg/joint0, r2/waist/joint0, r2/right_arm/joint0, r2/right_arm/joint1,
+    r2/right_arm/joint2, r2/right_arm/joint3, r2/right_arm/joint4, r2/right_arm/wrist/pitch, r2/right_arm/wrist/yaw,
+    r2/right_leg/joint0, r2/right_leg/joint1, r2/right_leg/joint2, r2/right_leg/joint3, r2/right_leg/joint4,
+    r2/right_leg/joint5, r2/right_leg/joint6, r2/left_arm/joint0, r2/left_arm/joint1, r2/left_arm/joint2,
+    r2/left_arm/joint3, r2/left_arm/joint4, r2/left_arm/wrist/pitch, r2/left_arm/wrist/yaw]
+  floating_base: true
   path_stack:
   - level: 0
     kind: global
@@ -873,24 +876,24 @@ subtasks:
     name: null
     frame: r2/left_leg/gripper/tip
     relative_to: world
-    sort_key: 14
+    sort_key: 0
     target: captured at subtask start
     position:
       sphere: 0.001
     orientation: [0.01, 0.01, 0.01]
-    source: operations/ctb_retrieval.yaml:102:13
+    source: operations/ctb_retrieval.yaml:104:13
   - level: 1
     kind: global
     origin: fixed
     name: null
     frame: r2/right_leg/gripper/tip
     relative_to: world
-    sort_key: 14
+    sort_key: 24
     target: captured at subtask start
     position:
       sphere: 0.001
     orientation: [0.01, 0.01, 0.01]
-    source: operations/ctb_retrieval.yaml:102:38
+    source: operations/ctb_retrieval.yaml:104:38
   - level: 2
     kind: relative
     origin: path
@@ -900,7 +903,7 @@ subtasks:
     sort_key: 0
     target: captured at subtask start
     orientation: [0.005, 0.005, .inf]
-    source: operations/ctb_retrieval.yaml:103:12
+    source: operations/ctb_retrieval.yaml:105:12
   - level: 3
     kind: relative
     origin: path
@@ -912,67 +915,81 @@ subtasks:
     position:
       sphere: 0.005
     orientation: [0.01, 0.01, 0.01]
-    source: operations/ctb_retrieval.yaml:103:19
+    source: operations/ctb_retrieval.yaml:105:19
   goal_stack:
   - level: 0
-    kind: global
-    origin: goal
-    name: null
-    frame: ctb
-    relative_to: rack/front
-    sort_key: 12
-    target:
-      xyz: [0.05, 0.0, 0.16]
-    position:
-      box: [0.03, 0.03, 0.02]
-    orientation: [0.15, 0.15, 0.15]
-    source: operations/ctb_retrieval.yaml:105:9
-  - level: 1
     kind: global
     origin: fixed
     name: null
     frame: r2/left_leg/gripper/tip
     relative_to: world
-    sort_key: 14
+    sort_key: 0
     target: captured at subtask start
     position:
       sphere: 0.001
     orientation: [0.01, 0.01, 0.01]
-    source: operations/ctb_retrieval.yaml:102:13
+    source: operations/ctb_retrieval.yaml:104:13
+  - level: 1
+    kind: global
+    origin: goal
+    name: null
+    frame: r2/waist_center
+    relative_to: rack/front
+    sort_key: 14
+    target:
+      xyz: [-0.86, 0.0, -0.31]
+      rpy: [3.141592653589793, 0.0, 0.0]
+    position:
+      box: [0.05, 0.05, 0.05]
+    orientation: [0.05, 0.05, 0.1]
+    source: operations/ctb_retrieval.yaml:112:9
   - level: 2
     kind: global
     origin: fixed
     name: null
     frame: r2/right_leg/gripper/tip
     relative_to: world
-    sort_key: 14
+    sort_key: 24
     target: captured at subtask start
     position:
       sphere: 0.001
     orientation: [0.01, 0.01, 0.01]
-    source: operations/ctb_retrieval.yaml:102:38
+    source: operations/ctb_retrieval.yaml:104:38
   - level: 3
-    kind: relative
-    origin: path
-    name: hold_ctb
-    frame: r2/left_palm
-    relative_to: r2/right_palm
-    sort_key: 1
-    target: captured at subtask start
+    kind: global
+    origin: goal
+    name: null
+    frame: ctb
+    relative_to: rack/front
+    sort_key: 26
+    target:
+      xyz: [-0.25, 0.0, 0.16]
     position:
-      sphere: 0.005
-    orientation: [0.01, 0.01, 0.01]
-    source: operations/ctb_retrieval.yaml:103:19
+      box: [0.05, 0.05, 0.04]
+    orientation: [0.15, 0.15, 0.15]
+    source: operations/ctb_retrieval.yaml:107:9
   - level: 4
     kind: relative
     origin: path
     name: argos
     frame: r2/waist_center
     relative_to: r2/left_leg/gripper/tip
-    sort_key: 1
+    sort_key: 0
     target: captured at subtask start
     orientation: [0.005, 0.005, .inf]
-    source: operations/ctb_retrieval.yaml:103:12
+    source: operations/ctb_retrieval.yaml:105:12
+  - level: 5
+    kind: relative
+    origin: path
+    name: hold_ctb
+    frame: r2/left_palm
+    relative_to: r2/right_palm
+    sort_key: 4
+    target: captured at subtask start
+    position:
+      sphere: 0.005
+    orientation: [0.01, 0.01, 0.01]
+    source: operations/ctb_retrieval.yaml:105:19
   planner:
     seed: 1
     time_limit: 10.0
