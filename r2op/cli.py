@@ -10,12 +10,15 @@ import json
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated, Any, NoReturn
+from typing import TYPE_CHECKING, Annotated, Any, NoReturn
 
 import typer
 from rich.console import Console
 
 from r2op.errors import R2opError
+
+if TYPE_CHECKING:
+    from r2op.compile.compiler import CompiledSubtask
 
 
 class ExitCode(enum.IntEnum):
@@ -203,8 +206,9 @@ def plan(
     allow_outside: Annotated[bool, typer.Option(help="Allow files outside its folder.")] = False,
 ) -> None:
     """Plan every subtask, each from the previous plan's end state; summarise the plans."""
-    from r2op.plan.operation import plan_data, plan_operation
-    from r2op.plan.render import PlanProgress, plan_table
+    from r2op.plan.operation import SubtaskPlan, plan_data, plan_operation
+    from r2op.plan.render import plan_table
+    from r2op.progress import SubtaskProgress
     from r2op.robot.model import Robot
 
     result = _compiled_or_exit(file, allow_outside)
@@ -212,7 +216,14 @@ def plan(
     _check_names(compiled, first, last)
     with _user_errors():
         robot = Robot.load(compiled.robot.name, base_dir=Path(compiled.file).resolve().parent)
-    with PlanProgress(errors, len(compiled.subtasks)) as progress:
+    with SubtaskProgress(errors, len(compiled.subtasks), "planning") as progress:
+
+        def report(subtask: CompiledSubtask, planned: SubtaskPlan | None) -> None:
+            if planned is None:
+                progress.show(subtask.name)
+            else:
+                progress.done(subtask.index + 1)
+
         planned = plan_operation(
             compiled,
             result.report.load,
@@ -220,7 +231,7 @@ def plan(
             seed=seed,
             first=first,
             last=last,
-            progress=progress.update,
+            progress=report,
         )
     console.print(plan_table(planned))
     if out is not None:
@@ -251,8 +262,9 @@ def run(
     allow_outside: Annotated[bool, typer.Option(help="Allow files outside its folder.")] = False,
 ) -> None:
     """Plan and execute every subtask on the simulated R2, each from the measured state."""
+    from r2op.progress import SubtaskProgress
     from r2op.robot.model import Robot
-    from r2op.run.render import RunProgress, run_table
+    from r2op.run.render import run_table
     from r2op.run.runner import Runner, RunOptions
 
     result = _compiled_or_exit(file, allow_outside)
@@ -267,10 +279,15 @@ def run(
     with _user_errors():
         robot = Robot.load(compiled.robot.name, base_dir=Path(compiled.file).resolve().parent)
     options = RunOptions(seed=seed, first=first, last=last, realtime=realtime)
-    with RunProgress(errors, len(compiled.subtasks)) as progress:
-        runner = Runner(
-            compiled, result.report.load, robot, options, log=log, progress=progress.update
-        )
+    with SubtaskProgress(errors, len(compiled.subtasks), "running") as progress:
+
+        def report(subtask: CompiledSubtask, phase: str) -> None:
+            if phase == "done":
+                progress.done(subtask.index + 1)
+            else:
+                progress.show(f"{subtask.name}: {phase}")
+
+        runner = Runner(compiled, result.report.load, robot, options, log=log, progress=report)
         try:
             outcome = runner.run(resume=resume)
         except FileNotFoundError as error:

@@ -1,50 +1,10 @@
-"""Rich output of ``r2op plan``: a progress display while planning, a summary table after."""
+"""Rich output of ``r2op plan``: the summary table of an operation's plans."""
 
 from __future__ import annotations
 
-from types import TracebackType
-
-from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from r2op.compile.compiler import CompiledSubtask
-from r2op.plan.operation import OperationPlan, SubtaskPlan
-
-
-class PlanProgress:
-    """Subtask n of N, what is being planned, elapsed time (on ``console``, transient)."""
-
-    def __init__(self, console: Console, total: int) -> None:
-        self._progress = Progress(
-            TextColumn("[bold]planning[/]"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TextColumn("{task.description}"),
-            TimeElapsedColumn(),
-            console=console,
-            transient=True,
-        )
-        self._task = self._progress.add_task("", total=total)
-
-    def __enter__(self) -> PlanProgress:
-        self._progress.start()
-        return self
-
-    def __exit__(
-        self,
-        kind: type[BaseException] | None,
-        error: BaseException | None,
-        trace: TracebackType | None,
-    ) -> None:
-        self._progress.stop()
-
-    def update(self, subtask: CompiledSubtask, result: SubtaskPlan | None) -> None:
-        """Called before (``result`` None) and after each subtask is planned."""
-        if result is None:
-            self._progress.update(self._task, description=subtask.name)
-        else:
-            self._progress.update(self._task, completed=subtask.index + 1)
+from r2op.plan.operation import OperationPlan
 
 
 def plan_table(plan: OperationPlan) -> Table:

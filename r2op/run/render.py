@@ -1,51 +1,10 @@
-"""Rich output of ``r2op run``: progress (subtask n of N, planning / executing, elapsed) and
-a final summary table."""
+"""Rich output of ``r2op run``: the final summary table."""
 
 from __future__ import annotations
 
-from types import TracebackType
-
-from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from r2op.compile.compiler import CompiledSubtask
 from r2op.run.runner import RunResult
-
-
-class RunProgress:
-    """A transient progress display of a run on ``console``."""
-
-    def __init__(self, console: Console, total: int) -> None:
-        self._progress = Progress(
-            TextColumn("[bold]running[/]"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TextColumn("{task.description}"),
-            TimeElapsedColumn(),
-            console=console,
-            transient=True,
-        )
-        self._task = self._progress.add_task("", total=total)
-
-    def __enter__(self) -> RunProgress:
-        self._progress.start()
-        return self
-
-    def __exit__(
-        self,
-        kind: type[BaseException] | None,
-        error: BaseException | None,
-        trace: TracebackType | None,
-    ) -> None:
-        self._progress.stop()
-
-    def update(self, subtask: CompiledSubtask, phase: str) -> None:
-        """Called as a subtask goes through ``planning``, ``executing``, ``acting``, ``done``."""
-        if phase == "done":
-            self._progress.update(self._task, completed=subtask.index + 1)
-        else:
-            self._progress.update(self._task, description=f"{subtask.name}: {phase}")
 
 
 def run_table(result: RunResult) -> Table:
