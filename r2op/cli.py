@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any, NoReturn
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 
 from r2op.errors import R2opError
 
@@ -46,7 +47,7 @@ robot_app = typer.Typer(
 app.add_typer(robot_app, name="robot")
 
 console = Console(highlight=False)
-errors = Console(stderr=True, highlight=False)
+errors = Console(stderr=True, highlight=False, soft_wrap=True)
 
 
 def _exit(code: ExitCode) -> NoReturn:
@@ -175,8 +176,10 @@ def _compiled_or_exit(file: Path, allow_outside: bool) -> Any:
     return result
 
 
-def _check_names(compiled: Any, *names: str | None) -> None:
+def _check_names(compiled: Any, first: str | None, last: str | None) -> None:
+    """Exit with a usage error for an unknown ``--from``/``--until`` or a reversed pair."""
     known = [s.name for s in compiled.subtasks]
+    names = (first, last)
     for name in names:
         if name is not None and name not in known:
             from r2op.errors import did_you_mean
@@ -185,6 +188,9 @@ def _check_names(compiled: Any, *names: str | None) -> None:
             hint = f' — did you mean "{close[0]}"?' if close else f"; subtasks: {', '.join(known)}"
             errors.print(f'[bold red]error:[/] no subtask "{name}"{hint}')
             _exit(ExitCode.USAGE)
+    if first is not None and last is not None and known.index(first) > known.index(last):
+        errors.print(f'[bold red]error:[/] --from "{first}" comes after --until "{last}"')
+        _exit(ExitCode.USAGE)
 
 
 FromOption = Annotated[str | None, typer.Option("--from", help="Start at this subtask.")]
@@ -215,7 +221,7 @@ def plan(
     compiled = result.compiled
     _check_names(compiled, first, last)
     with _user_errors():
-        robot = Robot.load(compiled.robot.name, base_dir=Path(compiled.file).resolve().parent)
+        robot = Robot(compiled.robot)  # the robot folder the operation was validated against
     with SubtaskProgress(errors, len(compiled.subtasks), "planning") as progress:
 
         def report(subtask: CompiledSubtask, planned: SubtaskPlan | None) -> None:
@@ -242,8 +248,9 @@ def plan(
         span = compiled.subtasks[failure.index].span
         where = f"{span.file}:{span.line}:{span.column}: " if span is not None else ""
         errors.print(
-            f"{where}[bold red]error[P201]:[/] subtask {failure.name!r} could not be "
-            f"planned: {failure.message}"
+            f"{escape(where)}[bold red]error\\[P201][/] subtask {failure.name!r} could not be "
+            f"planned: {escape(failure.message or '')}",
+            soft_wrap=True,
         )
         _exit(ExitCode.PLANNING_FAILED)
 
@@ -265,7 +272,7 @@ def run(
     from r2op.progress import SubtaskProgress
     from r2op.robot.model import Robot
     from r2op.run.render import run_table
-    from r2op.run.runner import Runner, RunOptions
+    from r2op.run.runner import ResumeError, Runner, RunOptions
 
     result = _compiled_or_exit(file, allow_outside)
     compiled = result.compiled
@@ -277,7 +284,7 @@ def run(
         errors.print("[bold red]error:[/] --resume and --log must be different files")
         _exit(ExitCode.USAGE)
     with _user_errors():
-        robot = Robot.load(compiled.robot.name, base_dir=Path(compiled.file).resolve().parent)
+        robot = Robot(compiled.robot)  # the robot folder the operation was validated against
     options = RunOptions(seed=seed, first=first, last=last, realtime=realtime)
     with SubtaskProgress(errors, len(compiled.subtasks), "running") as progress:
 
@@ -290,16 +297,21 @@ def run(
         runner = Runner(compiled, result.report.load, robot, options, log=log, progress=report)
         try:
             outcome = runner.run(resume=resume)
-        except FileNotFoundError as error:
-            errors.print(f"[bold red]error:[/] {error}")
+        except ResumeError as error:
+            errors.print(f"[bold red]error:[/] {escape(str(error))}")
             _exit(ExitCode.USAGE)
     console.print(run_table(outcome))
     errors.print(f"run log: {log} (r2op inspect {log})")
     if outcome.status == "ok":
         return
     done = outcome.last_completed
-    hint = f"r2op run {file} --resume {log} --log NEW.mcap"
-    errors.print(f"[bold red]stopped:[/] {outcome.message}")
+    again = "".join(
+        f" {flag} {value}"
+        for flag, value in (("--seed", seed), ("--until", last))
+        if value is not None
+    ) + (" --allow-outside" if allow_outside else "")
+    hint = f"r2op run {file} --resume {log} --log NEW.mcap{again}"
+    errors.print(f"[bold red]stopped:[/] {escape(outcome.message or '')}")
     if done is not None:
         errors.print(f"completed up to {done.name!r}; to continue: {hint}")
     codes = {

@@ -242,7 +242,7 @@ def _compile_action(
         acm=acm,
         attached=dict(stacks.attachments),
         workspace=_workspace(operation),
-        planner={},
+        planner=_planner(operation.defaults.planner, subtask.planner),
         action=subtask.action.model_dump(mode="json", exclude_none=True),
         span=span,
     )

@@ -229,11 +229,15 @@ class SubtaskPlanner:
         extra_goal: Iterable[PoseConstraint] = (),
         joints: Sequence[str] | None = None,
         floating_base: bool | None = None,
+        captured: WorldState | None = None,
     ) -> PlanningProblem:
+        """The planning problem of one goal of ``subtask`` from ``state``; ``current``
+        targets (fixed links, ARGOS) are captured in ``captured``, the subtask's start."""
         assert subtask.root is not None
-        self.kin.update(state.q)
-        path_g, path_r = resolve_stack(subtask.path_stack, state, self.kin, self.folder)
-        goal_g, goal_r = resolve_stack(goal_stack, state, self.kin, self.folder)
+        capture = captured or state
+        self.kin.update(capture.q)
+        path_g, path_r = resolve_stack(subtask.path_stack, capture, self.kin, self.folder)
+        goal_g, goal_r = resolve_stack(goal_stack, capture, self.kin, self.folder)
         return PlanningProblem(
             robot=self.robot,
             start=np.array(state.q),
@@ -256,10 +260,12 @@ class SubtaskPlanner:
         options = self._options(subtask)
         stacks = [w.goal_stack for w in subtask.waypoints] or [subtask.goal_stack]
         results: list[PlanResult] = []
+        start = state  # every waypoint's `current` targets are those of the subtask's start
         for k, stack in enumerate(stacks):
             if subtask.waypoints:
                 world.set_acm(acm_of(self.robot, subtask, k))
-            result = self._attempts(subtask, self._problem(subtask, state, stack, world), options)
+            problem = self._problem(subtask, state, stack, world, captured=start)
+            result = self._attempts(subtask, problem, options)
             results.append(result)
             if result.status != "ok" or result.trajectory is None:
                 where = f" (waypoint {k})" if subtask.waypoints else ""
@@ -317,7 +323,7 @@ class SubtaskPlanner:
             docking, state, previous.path_stack, world, [target], joints, floating_base=False
         )
         options = self._options(subtask, previous.path_stack)
-        result = self._attempts(subtask, replace(problem, joint_goal=None), options)
+        result = self._attempts(subtask, problem, options)
         if result.status != "ok":
             return [result], f"dock {result.status}: {result.message}"
         return [result], None

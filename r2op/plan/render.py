@@ -15,12 +15,12 @@ def plan_table(plan: OperationPlan) -> Table:
         "#",
         "subtask",
         "outcome",
-        "time [s]",
+        "time \\[s]",
         "states",
         "projections",
         "path",
-        "duration [s]",
-        "worst [mm, mrad]",
+        "duration \\[s]",
+        "worst \\[mm, mrad]",
     ):
         table.add_column(column, justify="left" if column in ("subtask", "outcome") else "right")
     for s in plan.subtasks:

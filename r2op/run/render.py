@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from rich.markup import escape
 from rich.table import Table
 
 from r2op.run.runner import RunResult
@@ -19,9 +20,9 @@ def run_table(result: RunResult) -> Table:
         "#",
         "subtask",
         "status",
-        "planning [s]",
-        "executed [s]",
-        "worst measured [mm, mrad]",
+        "planning \\[s]",
+        "executed \\[s]",
+        "worst measured \\[mm, mrad]",
         "message",
     ):
         table.add_column(
@@ -39,6 +40,6 @@ def run_table(result: RunResult) -> Table:
             f"{r.worst_position * 1e3:.2f}, {r.worst_orientation * 1e3:.2f}"
             if r.status not in ("skipped", "planning_failed")
             else "",
-            r.message or "",
+            escape(r.message or ""),
         )
     return table

@@ -24,6 +24,7 @@ import numpy.typing as npt
 from r2op.compile.compiler import CompiledOperation, CompiledSubtask
 from r2op.compile.output import to_json
 from r2op.compile.stacks import resolve_effector
+from r2op.errors import R2opError
 from r2op.plan.constraints import violations
 from r2op.plan.operation import SubtaskPlanner, acm_of
 from r2op.plan.planner import PlannerOptions
@@ -45,6 +46,7 @@ from r2op.run.log import (
     SceneEntity,
     Shape,
     last_checkpoint,
+    read_log,
     state_objects,
 )
 from r2op.scene.world import Held, WorldState, pose_matrix
@@ -211,6 +213,10 @@ def scene_entities(robot: Robot, state: WorldState) -> list[SceneEntity]:
     return entities
 
 
+class ResumeError(R2opError):
+    """A run log that a run cannot resume from."""
+
+
 class Runner:
     """Runs one compiled operation on a backend (the simulated R2 by default).
 
@@ -244,26 +250,59 @@ class Runner:
 
     # ------------------------------------------------------------------------ set-up
 
-    def _backend(self, state: WorldState, checkpoint: dict[str, Any] | None) -> Backend:
+    def _backend(
+        self, state: WorldState, checkpoint: dict[str, Any] | None
+    ) -> tuple[Backend, Fault | None]:
+        """The simulated R2 at the start (or at a checkpoint), and the fault of closing the
+        start gripper on its handrail if that failed."""
         options = replace(self.options.simulation, seed=self._seed())
         self.planner.kin.update(state.q)  # the gimbal is level at the operation's start
         self._level = self.planner.kin.pose(options.gimbal_frame)[:3, :3]
         if checkpoint is None:
             sim = SimulatedR2(self.robot, state.q, sim_objects(state), options)
             attach = self.compiled.operation.start.attach
+            fault = None
             if attach is not None:
-                sim.gripper(attach.link, "close").raise_for_fault()
+                fault = sim.gripper(attach.link, "close", subtask="start").fault
             sim.events()
-            return sim
+            return sim, fault
         poses = {k: np.array(v) for k, v in checkpoint["object_poses"].items()}
         objects = [replace(o, pose=poses.get(o.name, o.pose)) for o in sim_objects(state)]
         sim = SimulatedR2(self.robot, np.array(checkpoint["q"]), objects, options)
+        fault = None
         for hold in checkpoint["holds"]:
-            sim.gripper(hold["link"], "close").raise_for_fault()
+            fault = fault or sim.gripper(hold["link"], "close", subtask="resume").fault
         for item in checkpoint["attached"]:
             sim.attach(item["object"], item["link"])
         sim.events()
-        return sim
+        return sim, fault
+
+    def _checkpoint(self, resume: Path) -> dict[str, Any]:
+        """The last checkpoint of ``resume``, checked to belong to this operation.
+
+        Raises:
+            ResumeError: the file is not a run log, has no checkpoint, or is another
+                operation's.
+        """
+        try:
+            checkpoint = last_checkpoint(resume)
+            operation = read_log(resume).run.get("operation")
+        except Exception as error:
+            raise ResumeError(f"{resume} is not a readable run log: {error}") from error
+        if checkpoint is None:
+            raise ResumeError(f"{resume} has no completed subtask to resume from")
+        if operation != self.compiled.name:
+            raise ResumeError(
+                f"{resume} is a log of operation {operation!r}, not {self.compiled.name!r}"
+            )
+        names = [s.name for s in self.compiled.subtasks]
+        index = int(checkpoint["index"])
+        if index >= len(names) or names[index] != checkpoint["subtask"]:
+            raise ResumeError(
+                f"{resume} ends after subtask {checkpoint['subtask']!r}, which "
+                "is not where this operation has it: the file has changed"
+            )
+        return checkpoint
 
     def _seed(self) -> int:
         if self.options.seed is not None:
@@ -280,13 +319,15 @@ class Runner:
     # --------------------------------------------------------------------------- run
 
     def run(self, resume: Path | None = None) -> RunResult:
-        """Run every subtask (from the resume checkpoint, or ``--from``, to ``--until``)."""
+        """Run every subtask (from the resume checkpoint, or ``--from``, to ``--until``).
+
+        Raises:
+            ResumeError: ``resume`` cannot be resumed from.
+        """
         began = time.perf_counter()
         state = self.planner.initial_state(self.load)
-        checkpoint = last_checkpoint(resume) if resume is not None else None
-        if resume is not None and checkpoint is None:
-            raise FileNotFoundError(f"{resume} has no completed subtask to resume from")
-        backend = self._backend(state, checkpoint)
+        checkpoint = self._checkpoint(resume) if resume is not None else None
+        backend, start_fault = self._backend(state, checkpoint)
         names = [s.name for s in self.compiled.subtasks]
         begin = names.index(self.options.first) if self.options.first else 0
         if checkpoint is not None:
@@ -296,6 +337,10 @@ class Runner:
         records: list[SubtaskRecord] = []
         status: RunStatus = "ok"
         message: str | None = None
+        if start_fault is not None:
+            status, message = "fault", f"at the start: {start_fault.kind} fault: {start_fault}"
+            if writer is not None:
+                writer.write_fault(start_fault)
         try:
             for subtask in self.compiled.subtasks:
                 if not begin <= subtask.index <= end or status != "ok":
@@ -314,6 +359,10 @@ class Runner:
         except Exception as error:  # a bug of r2op: stop the robot, keep the log
             status, message = "error", f"internal error: {type(error).__name__}: {error}"
         finally:
+            records += [
+                SubtaskRecord(s.index, s.name, s.kind, "skipped")
+                for s in self.compiled.subtasks[len(records) :]
+            ]
             if writer is not None:
                 reason = message or "run completed"
                 log_status: Any = {"ok": "ok", "interrupted": "interrupted", "error": "error"}.get(
@@ -397,8 +446,9 @@ class Runner:
                 return f"{contacts[0].a} with {contacts[0].b}" if contacts else "collision"
 
             result = backend.execute(trajectory, subtask=subtask.name, collision_check=collides)
-            executed += trajectory.duration
-            self._pace(trajectory.duration, began)
+            moved = float(result.times[-1] - result.times[0]) if len(result.times) else 0.0
+            executed += moved
+            self._pace(moved, began)
             if writer is not None:
                 writer.write_execution(
                     result, self.tree, self.robot.joint_names, rate=self.options.log_rate
@@ -415,6 +465,9 @@ class Runner:
                 writer.write_fault(fault)
             return self._faulted(subtask, plan.seconds, executed, worst, fault, writer), state
         state = self._measured(backend, state)  # what is held now, as the robot reports it
+        if writer is not None:
+            for event in backend.events():
+                writer.write_log(event.time, event.message, event.level)
         measured = backend.state()
         if writer is not None:
             writer.write_checkpoint(subtask.index, subtask.name, measured)
@@ -466,17 +519,27 @@ class Runner:
             command: Any = "close" if "dock" in action else action["command"]
             effector = resolve_effector(self.robot.folder, name)
             link = effector[1].tip if effector is not None else name
-            return backend.gripper(link, command, subtask=subtask.name).fault
+            result = backend.gripper(link, command, subtask=subtask.name)
+            if result.fault is None and "dock" in action and result.object != action["onto"]:
+                return self._wrong_catch(subtask, link, str(action["onto"]), result.object)
+            return result.fault
         if "grasp" in action:
-            result = backend.gripper(str(action["grasp"]), "close", subtask=subtask.name)
-            if result.fault is None and str(action["object"]) not in {
-                a.object for a in backend.state().attached
-            }:
-                backend.attach(str(action["object"]), str(action["grasp"]))
+            obj, link = str(action["object"]), str(action["grasp"])
+            result = backend.gripper(link, "close", subtask=subtask.name)
+            if result.fault is None and result.object not in (None, obj):
+                return self._wrong_catch(subtask, link, obj, result.object)
+            if result.fault is None and obj not in {a.object for a in backend.state().attached}:
+                backend.attach(obj, link)
             return result.fault
         if "release" in action:
             backend.detach(str(action["release"]))
         return None
+
+    @staticmethod
+    def _wrong_catch(subtask: CompiledSubtask, link: str, wanted: str, caught: str | None) -> Fault:
+        return Fault(
+            "grasp", f"{link} closed on {caught or 'nothing'}, not on {wanted}", 0.0, subtask.name
+        )
 
     def _check_path(
         self,

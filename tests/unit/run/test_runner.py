@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import shutil
 import signal
 import subprocess
@@ -15,7 +16,7 @@ import pytest
 from r2op.compile.compiler import CompiledOperation, compile_file
 from r2op.robot.model import Robot
 from r2op.run.log import iter_messages, last_checkpoint, read_log
-from r2op.run.runner import Runner, RunOptions, RunResult
+from r2op.run.runner import ResumeError, Runner, RunOptions, RunResult
 from r2op.spec.load import LoadResult
 
 REPO = Path(__file__).resolve().parents[3]
@@ -117,16 +118,16 @@ def test_the_log_holds_the_motion_message_by_message(faulted_run: tuple[Path, Ru
     times = [m.time for m in iter_messages(log)]
     assert times == sorted(times)
     executed = result.records[0].executed_seconds
-    assert executed == pytest.approx(plans[0]["times"][-1])
+    settle = RunOptions().simulation.settle_time  # the robot tracks on after the last sample
+    assert executed == pytest.approx(plans[0]["times"][-1] + settle, abs=0.005)
 
 
 def test_the_fixed_foot_holds_on_the_measured_samples(faulted_run: tuple[Path, RunResult]) -> None:
     log, _ = faulted_run
-    worst = {
-        e["name"]: e["value"]
-        for m in iter_messages(log, ["/r2op/constraints"])
-        for e in m.data["errors"]
-    }
+    worst: dict[str, float] = {}
+    for m in iter_messages(log, ["/r2op/constraints"]):
+        for e in m.data["errors"]:
+            worst[e["name"]] = max(worst.get(e["name"], 0.0), e["value"])
     assert worst, "no constraint errors were logged"
     fixed = [v for k, v in worst.items() if k.startswith("fixed")]
     assert fixed and max(fixed) == 0.0  # outside-the-volume distance
@@ -177,3 +178,35 @@ def test_ctrl_c_closes_the_log_and_says_how_to_resume(tmp_path: Path) -> None:
     summary = read_log(log)
     assert summary.complete and summary.stop is not None
     assert summary.stop["status"] == "interrupted"
+
+
+def test_a_start_gripper_off_its_handrail_is_a_fault_with_a_log(
+    robot: Robot, tmp_path: Path
+) -> None:
+    shutil.copytree(REPO / "operations" / "scenes", tmp_path / "scenes")
+    path = tmp_path / "off.yaml"
+    path.write_text(OPERATION.replace("to: handrail_1/grasp", "to: handrail_1/above"))
+    result = compile_file(path)
+    assert result.compiled is not None and result.report is not None
+    run = Runner(result.compiled, result.report.load, robot, log=tmp_path / "off.mcap").run()
+    assert run.status == "fault"
+    assert run.message is not None and "at the start" in run.message
+    assert [r.status for r in run.records] == ["skipped"] * 3
+    summary = read_log(tmp_path / "off.mcap")
+    assert summary.complete and summary.faults[0]["kind"] == "grasp"
+
+
+def test_resume_refuses_files_it_cannot_continue(
+    faulted_run: tuple[Path, RunResult],
+    operation: tuple[CompiledOperation, LoadResult],
+    robot: Robot,
+    tmp_path: Path,
+) -> None:
+    compiled, load = operation
+    not_a_log = tmp_path / "notes.mcap"
+    not_a_log.write_text("hello")
+    with pytest.raises(ResumeError, match="not a readable run log"):
+        Runner(compiled, load, robot, log=tmp_path / "a.mcap").run(resume=not_a_log)
+    other = dataclasses.replace(compiled, name="another-operation")
+    with pytest.raises(ResumeError, match="another-operation"):
+        Runner(other, load, robot, log=tmp_path / "b.mcap").run(resume=faulted_run[0])

@@ -1,0 +1,76 @@
+"""``r2op plan`` and ``r2op run`` exit codes and messages through the real command line."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+from cli_helpers import r2op_command
+
+REPO = Path(__file__).resolve().parents[2]
+
+UNREACHABLE = """\
+version: 1
+name: too-far
+robot: r2c6
+scene: scenes/argos_mockup.yaml
+start:
+  pose: stow
+  attach: {link: r2/left_leg/gripper/tip, to: handrail_3/grasp}
+subtasks:
+  - name: reach-the-rack-top
+    fixed: [r2/left_leg/gripper/tip]
+    goal:
+      - frame: r2/right_palm
+        relative_to: r2/waist_center
+        target: {xyz: [0.9, 0.3, -0.9]}
+        position: {sphere: 0.01}
+"""
+
+
+@pytest.fixture()
+def folder(tmp_path: Path) -> Path:
+    shutil.copytree(REPO / "operations" / "scenes", tmp_path / "scenes")
+    (tmp_path / "far.yaml").write_text(UNREACHABLE)
+    return tmp_path
+
+
+def r2op(*args: str | Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        r2op_command(*map(str, args)), capture_output=True, text=True, timeout=300, cwd=REPO
+    )
+
+
+@pytest.mark.parametrize("command", ["plan", "run"])
+def test_an_unreachable_goal_exits_3_at_its_line(command: str, folder: Path) -> None:
+    extra = ["--log", str(folder / "far.mcap")] if command == "run" else []
+    done = r2op(command, folder / "far.yaml", *extra)
+    assert done.returncode == 3, done.stderr
+    assert "Traceback" not in done.stderr
+    if command == "plan":
+        assert "far.yaml:9:5: error[P201] subtask 'reach-the-rack-top'" in done.stderr
+
+
+def test_unknown_or_reversed_subtask_names_are_usage_errors() -> None:
+    ctb = REPO / "operations" / "ctb_retrieval.yaml"
+    done = r2op("plan", ctb, "--until", "pull-bga")
+    assert done.returncode == 2 and 'did you mean "pull-bag"' in done.stderr
+    done = r2op("plan", ctb, "--from", "pull-bag", "--until", "approach-rack")
+    assert done.returncode == 2 and "comes after" in done.stderr
+
+
+def test_resuming_from_a_file_that_is_not_a_log_is_a_usage_error(tmp_path: Path) -> None:
+    bogus = tmp_path / "bogus.mcap"
+    bogus.write_text("not an mcap file")
+    done = r2op(
+        "run",
+        REPO / "operations" / "first_reach.yaml",
+        "--resume",
+        bogus,
+        "--log",
+        tmp_path / "new.mcap",
+    )
+    assert done.returncode == 2, done.stderr
+    assert "not a readable run log" in done.stderr and "Traceback" not in done.stderr
