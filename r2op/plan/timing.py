@@ -30,6 +30,9 @@ from typing import Literal
 
 import numpy as np
 import numpy.typing as npt
+import toppra  # imported with the planner (0.6 s once), not inside the first subtask's time
+import toppra.algorithm
+import toppra.constraint
 
 FloatArray = npt.NDArray[np.float64]
 TimingMethod = Literal["toppra", "ruckig"]
@@ -87,10 +90,6 @@ def _toppra(
     rate: float,
     gridpoints: int | None,
 ) -> TimedPath:
-    import toppra
-    import toppra.algorithm
-    import toppra.constraint
-
     steps = np.max(np.abs(np.diff(points, axis=0)) / velocity, axis=1)
     knots = np.concatenate([[0.0], np.cumsum(steps)])
     knots /= knots[-1]
