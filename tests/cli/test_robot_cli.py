@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
+from pathlib import Path
 
 import pytest
 from cli_helpers import r2op_command
@@ -54,3 +56,18 @@ def test_unknown_names_are_usage_errors_without_traceback(
     assert result.returncode == 2
     assert message in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_gen_acm_rewrites_the_disabled_pairs_of_a_robot_folder(tmp_path: Path) -> None:
+    folder = tmp_path / "planar3"
+    shutil.copytree(Path(__file__).resolve().parents[2] / "robots" / "planar3", folder)
+    before = (folder / "robot.yaml").read_text()
+    result = r2op("robot", "gen-acm", str(folder), "--samples", "300")
+    assert result.returncode == 0, result.stderr
+    assert "disabled pairs" in result.stdout
+    after = (folder / "robot.yaml").read_text()
+    assert (
+        after.split("disabled_collisions:")[0].rstrip()
+        == before.split("disabled_collisions:")[0].rstrip()
+    )
+    assert "--samples 300" in after and "[link1, link2, adjacent]" in after.replace("'", "")
