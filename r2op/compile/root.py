@@ -4,10 +4,10 @@ The root frame is the frame a subtask's motion is planned from (Baker et al., Se
 constrained frame becomes the root frame of the kinematic tree"):
 
 * When every frame a goal moves lies strictly inside the torso's subtree (hands, arms), the
-  torso roots the motion: only the joints between it and the constrained frames of the upper
-  body move (the goal's, and those a relative constraint such as a bimanual hold ties to
-  them), so whatever holds the robot (fixed grippers, and the path constraints on the lower
-  body) stays as it was.
+  torso roots the motion: only the joints between it and the constrained upper-body frames
+  move (the goal's, and every other upper-body frame a constraint names, such as the other
+  palm of a bimanual hold), so whatever holds the robot (fixed grippers, and the path
+  constraints on the lower body) stays as it was.
 * Otherwise the root is the tightly held frame (normally a fixed gripper) nearest the torso,
   and every joint on the paths from it to the constrained frames moves, together with the
   floating base (which follows from the root being held).
@@ -57,8 +57,8 @@ def choose_root(
     Args:
         graph: the robot's kinematic graph (robot frames only).
         torso: the frame that roots upper-body motions.
-        moved: robot frames the subtask's goal moves (goal constraints' frames and robot
-            bases, joints' child links of a joint-space goal), in source order.
+        moved: robot frames the subtask's goal moves (goal constraints' constrained frames,
+            the child links of a joint-space or named-pose goal's joints), in source order.
         constrained: every robot frame of the subtask's constraints (path, goal, fixed).
         held: frames of tight global constraints (fixed links), in source order.
         free_floating: the robot may move with nothing held.

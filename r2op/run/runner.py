@@ -218,7 +218,7 @@ class ResumeError(R2opError):
 
 
 class Runner:
-    """Runs one compiled operation on a backend (the simulated R2 by default).
+    """Runs one compiled operation on the simulated R2 (:class:`SimulatedR2`).
 
     Args:
         compiled: the compiled operation.
