@@ -388,6 +388,14 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
     )
     path = _Stack(projector, path_g, path_r, options.ordering)
     checked = _Stack(projector, problem.path_globals, problem.path_relatives, "sorted")
+    # On the trajectory's samples only the constraints the moving coordinates change can
+    # change; the others keep their value at the start, checked once here.
+    sampled = _Stack(
+        projector,
+        _affected(robot, problem.path_globals, space),
+        _affected(robot, problem.path_relatives, space),
+        "sorted",
+    )
 
     # ---------------------------------------------------------------- 1. the start
     start = space.start.copy()
@@ -466,7 +474,7 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
             options,
             space,
             path,
-            checked,
+            (sampled, checked.worst(start)),
             [space.to_x(start)],
             began,
             start_detail,
@@ -613,7 +621,7 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
         options,
         space,
         path,
-        checked,
+        (sampled, checked.worst(space.to_q(points[0]))),
         points,
         began,
         start_detail,
@@ -628,7 +636,7 @@ def _finish(
     options: PlannerOptions,
     space: AmbientSpace,
     path: _Stack,
-    checked: _Stack,
+    sampled: tuple[_Stack, tuple[float, float]],
     points: list[FloatArray],
     began: float,
     detail: dict[str, Any],
@@ -636,7 +644,12 @@ def _finish(
     rng: np.random.Generator,
     stats: dict[str, Any],
 ) -> PlanResult:
-    """Shortcut, interpolate, time, check and refine ``points`` (ambient coordinates)."""
+    """Shortcut, interpolate, time, check and refine ``points`` (ambient coordinates).
+
+    Every sample is checked for collisions and against ``sampled``: the path constraints
+    the moving coordinates can change, and the worst violation of the whole path stack at
+    the start (the rest keep that value along the whole trajectory)."""
+    changing, at_start = sampled
     robot = problem.robot
     user_valid = problem.is_valid
     scales = space.scales(options.resolution, options.base_resolution)
@@ -707,19 +720,16 @@ def _finish(
             break
         xs = np.clip(timed.x, space.lower, space.upper)
         bad: list[int] = []
-        worst_p = worst_o = 0.0
+        worst_p, worst_o = at_start
         collision = None
         for k, x in enumerate(xs):
             q = space.to_q(x)
-            p, o = checked.worst(q)
+            p, o = changing.worst(q)
             worst_p, worst_o = max(worst_p, p), max(worst_o, o)
-            if (
-                p > allowance[0]
-                or o > allowance[1]
-                or (user_valid is not None and not user_valid(q))
-            ):
+            collides = user_valid is not None and not user_valid(q)
+            if p > allowance[0] or o > allowance[1] or collides:
                 bad.append(k)
-                if collision is None and user_valid is not None and not user_valid(q):
+                if collision is None and collides:
                     collision = k
         samples_checked += len(xs)
         if not bad:
