@@ -839,3 +839,6 @@ def _act(
         effector = resolve_effector(analysis.robot, action.gripper)
         if effector is not None:
             docked.pop(effector[1].tip, None)
+        opened = {action.gripper, *(() if effector is None else (effector[1].tip,))}
+        for obj in [o for o, link in held.items() if link in opened]:
+            del held[obj]  # an opening hand lets go of what it held, as the robot does

@@ -175,6 +175,11 @@ class SubtaskPlanner:
             return state.grasp(str(action["object"]), str(action["grasp"]), self.kin)
         if "release" in action:
             return state.release(str(action["release"]), self.kin)
+        if action.get("command") == "open":  # an opening hand lets go of what it held
+            effector = resolve_effector(self.robot.folder, str(action["gripper"]))
+            opened = {str(action["gripper"]), *(() if effector is None else (effector[1].tip,))}
+            for name in [n for n, held in state.held.items() if held.link in opened]:
+                state = state.release(name, self.kin)
         return state
 
     def _options(

@@ -136,3 +136,29 @@ def test_disjoint(a: Solid, b: Solid, d: tuple[float, float, float], expected: b
 def test_point_outside() -> None:
     assert point_outside(SphereVolume(sphere=0.1), (0.3, 0.0, 0.0)) == pytest.approx(0.2)
     assert point_outside(SphereVolume(sphere=0.1), (0.05, 0.0, 0.0)) == 0.0
+
+
+def test_opening_the_hand_that_holds_an_object_lets_go_of_it() -> None:
+    from r2op.compile.stacks import collect
+    from r2op.robot.folder import RobotFolder
+    from r2op.spec.load import load_operation_text
+
+    text = """\
+version: 1
+name: let-go
+robot: r2c6
+objects:
+  box: {pose: {xyz: [0.5, 0, 0]}, shapes: [{box: [0.1, 0.1, 0.1]}]}
+subtasks:
+  - name: take
+    action: {grasp: r2/right_palm, object: box}
+  - name: open
+    action: {gripper: r2/right_palm, command: open}
+  - name: take-again
+    action: {grasp: r2/right_palm, object: box}
+"""
+    load = load_operation_text(text, "let-go.yaml")
+    assert load.operation is not None, load.diagnostics
+    stacks, diagnostics = collect(load, RobotFolder.read("r2c6"))
+    assert [s.held for s in stacks] == [frozenset(), {"box"}, frozenset()]
+    assert not [d for d in diagnostics if d.code == "R302"]
