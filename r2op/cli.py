@@ -10,7 +10,7 @@ import json
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any, NoReturn
+from typing import TYPE_CHECKING, Annotated, NoReturn
 
 import typer
 from rich.console import Console
@@ -19,7 +19,8 @@ from rich.markup import escape
 from r2op.errors import R2opError
 
 if TYPE_CHECKING:
-    from r2op.compile.compiler import CompiledSubtask
+    from r2op.compile.compiler import CompiledOperation, CompiledSubtask
+    from r2op.spec.load import LoadResult
 
 
 class ExitCode(enum.IntEnum):
@@ -126,30 +127,19 @@ def compile_(
     ] = False,
 ) -> None:
     """Sort each subtask's constraints into ordered stacks: the planner's input."""
-    from r2op.check.render import render
-    from r2op.compile.compiler import compile_file
     from r2op.compile.output import render_compiled, to_json, to_yaml
 
-    if not file.is_file():
-        errors.print(f"[bold red]error:[/] no such file: {file}")
+    compiled, _ = _compiled_or_exit(file, allow_outside)
+    if output is CompiledFormat.table and out is not None:
+        errors.print("[bold red]error:[/] --format table is for a terminal; -o writes yaml or json")
         _exit(ExitCode.USAGE)
-    result = compile_file(file, allow_outside=allow_outside)
-    if result.diagnostics and result.report is not None:
-        from r2op.check.validate import ValidationReport
-
-        shown = ValidationReport(
-            result.report.file, result.diagnostics, result.report.load, result.report.robot
-        )
-        render([shown], "full" if errors.is_terminal else "concise", errors)
-    if result.compiled is None:
-        _exit(ExitCode.INVALID)
     chosen = output or (
         CompiledFormat.table if console.is_terminal and out is None else CompiledFormat.yaml
     )
     if chosen is CompiledFormat.table:
-        console.print(render_compiled(result.compiled))
+        console.print(render_compiled(compiled))
         return
-    text = to_json(result.compiled) if chosen is CompiledFormat.json else to_yaml(result.compiled)
+    text = to_json(compiled) if chosen is CompiledFormat.json else to_yaml(compiled)
     if out is None:
         console.file.write(text)
     else:
@@ -157,8 +147,9 @@ def compile_(
         errors.print(f"wrote {out}")
 
 
-def _compiled_or_exit(file: Path, allow_outside: bool) -> Any:
-    """Validate and compile ``file``; print diagnostics; exit 1 (2) when it cannot be used."""
+def _compiled_or_exit(file: Path, allow_outside: bool) -> tuple[CompiledOperation, LoadResult]:
+    """Validate and compile ``file`` and print its diagnostics; exit 2 when it does not
+    exist, 1 when it has errors."""
     from r2op.check.render import render
     from r2op.check.validate import ValidationReport
     from r2op.compile.compiler import compile_file
@@ -171,12 +162,12 @@ def _compiled_or_exit(file: Path, allow_outside: bool) -> Any:
         report = result.report
         shown = ValidationReport(report.file, result.diagnostics, report.load, report.robot)
         render([shown], "full" if errors.is_terminal else "concise", errors)
-    if result.compiled is None:
+    if result.compiled is None or result.report is None:
         _exit(ExitCode.INVALID)
-    return result
+    return result.compiled, result.report.load
 
 
-def _check_names(compiled: Any, first: str | None, last: str | None) -> None:
+def _check_names(compiled: CompiledOperation, first: str | None, last: str | None) -> None:
     """Exit with a usage error for an unknown ``--from``/``--until`` or a reversed pair."""
     known = [s.name for s in compiled.subtasks]
     names = (first, last)
@@ -217,8 +208,7 @@ def plan(
     from r2op.progress import SubtaskProgress
     from r2op.robot.model import Robot
 
-    result = _compiled_or_exit(file, allow_outside)
-    compiled = result.compiled
+    compiled, load = _compiled_or_exit(file, allow_outside)
     _check_names(compiled, first, last)
     with _user_errors():
         robot = Robot(compiled.robot)  # the robot folder the operation was validated against
@@ -232,7 +222,7 @@ def plan(
 
         planned = plan_operation(
             compiled,
-            result.report.load,
+            load,
             robot,
             seed=seed,
             first=first,
@@ -274,8 +264,7 @@ def run(
     from r2op.run.render import run_table
     from r2op.run.runner import ResumeError, Runner, RunOptions
 
-    result = _compiled_or_exit(file, allow_outside)
-    compiled = result.compiled
+    compiled, load = _compiled_or_exit(file, allow_outside)
     _check_names(compiled, first, last)
     if resume is not None and not resume.is_file():
         errors.print(f"[bold red]error:[/] no such run log: {resume}")
@@ -294,7 +283,7 @@ def run(
             else:
                 progress.show(f"{subtask.name}: {phase}")
 
-        runner = Runner(compiled, result.report.load, robot, options, log=log, progress=report)
+        runner = Runner(compiled, load, robot, options, log=log, progress=report)
         try:
             outcome = runner.run(resume=resume)
         except ResumeError as error:
