@@ -13,7 +13,7 @@ The result is plain data (:meth:`CompiledOperation.to_data`) with a stable order
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -29,6 +29,7 @@ from r2op.compile.stacks import (
     resolve_effector,
 )
 from r2op.robot.folder import RobotFolder
+from r2op.robot.graph import KinematicGraph
 from r2op.spec.models import (
     DockAction,
     GraspAction,
@@ -37,6 +38,7 @@ from r2op.spec.models import (
     PlannerOptions,
     Pose,
     PoseGoal,
+    SceneObject,
     Subtask,
 )
 
@@ -251,7 +253,7 @@ def _compile_action(
 def _compile_motion(
     operation: Operation,
     robot: RobotFolder,
-    objects: Mapping[str, object],
+    objects: Mapping[str, SceneObject],
     stacks: SubtaskConstraints,
     subtask: Subtask,
     acm: tuple[AcmRule, ...],
@@ -260,7 +262,7 @@ def _compile_motion(
     attached = dict(stacks.attachments)
     parents: dict[str, str | None] = {name: attached.get(name) for name in objects}
     for name, obj in objects.items():
-        for frame in getattr(obj, "frames", {}):
+        for frame in obj.frames:
             parents[f"{name}/{frame}"] = name
     graph = frame_graph(robot.graph, parents)
 
@@ -322,7 +324,9 @@ def _compile_motion(
     )
 
 
-def _stack(graph: Any, root: str, entries: Sequence[ConstraintEntry]) -> tuple[StackEntry, ...]:
+def _stack(
+    graph: KinematicGraph, root: str, entries: Sequence[ConstraintEntry]
+) -> tuple[StackEntry, ...]:
     order: ConstraintOrder[ConstraintEntry] = sort_constraints(graph, root, entries)
     return tuple(
         StackEntry(level, key, entry)
@@ -330,7 +334,7 @@ def _stack(graph: Any, root: str, entries: Sequence[ConstraintEntry]) -> tuple[S
     )
 
 
-def _links(link_of: Any, frames: Iterable[str]) -> list[str]:
+def _links(link_of: Callable[[str], str | None], frames: Iterable[str]) -> list[str]:
     links: dict[str, None] = {}
     for frame in frames:
         if frame == WORLD:

@@ -276,22 +276,21 @@ def _rotation_z_to(axis: FloatArray) -> FloatArray:
     return rotation
 
 
-def _robot_primitive(
-    shape: CollisionShape, margin: float
-) -> tuple[coal.CollisionGeometry, pin.SE3]:
-    """Coal geometry and its placement in the link frame for one robot.yaml primitive."""
+def robot_shape(shape: CollisionShape, margin: float = 0.0) -> Sphere | Capsule:
+    """One ``robot.yaml`` primitive as a shape posed in its link frame, radius + ``margin``."""
     if shape.sphere is not None:
-        centre = np.array(shape.sphere.center, dtype=float)
-        return coal.Sphere(shape.sphere.radius + margin), pin.SE3(np.eye(3), centre)
+        pose = np.eye(4)
+        pose[:3, 3] = shape.sphere.center
+        return Sphere(shape.sphere.radius + margin, pose)
     assert shape.capsule is not None
     a = np.array(shape.capsule.a, dtype=float)
     b = np.array(shape.capsule.b, dtype=float)
-    radius = shape.capsule.radius + margin
     length = float(np.linalg.norm(b - a))
-    if length < 1e-9:
-        return coal.Sphere(radius), pin.SE3(np.eye(3), a)
-    rotation = _rotation_z_to((b - a) / length)
-    return coal.Capsule(radius, length), pin.SE3(rotation, (a + b) / 2.0)
+    pose = np.eye(4)
+    pose[:3, 3] = (a + b) / 2.0
+    if length >= 1e-9:
+        pose[:3, :3] = _rotation_z_to((b - a) / length)
+    return Capsule(shape.capsule.radius + margin, length if length >= 1e-9 else 0.0, pose)
 
 
 def _coal_shape(shape: Shape) -> coal.CollisionGeometry:
@@ -362,10 +361,16 @@ class CollisionWorld:
         for link, shapes in self.robot.description.collision.items():
             frame_id = self.robot.frame_id(link)
             frame = self._model.frames[frame_id]
-            for shape in shapes:
-                geometry, shape_in_link = _robot_primitive(shape, margin)
+            for primitive in shapes:
+                shape = robot_shape(primitive, margin)
                 parts.append(
-                    (link, frame.parentJoint, frame_id, frame.placement * shape_in_link, geometry)
+                    (
+                        link,
+                        frame.parentJoint,
+                        frame_id,
+                        frame.placement * _se3(shape.pose),
+                        _coal_shape(shape),
+                    )
                 )
         return parts
 

@@ -29,6 +29,8 @@ from r2op.plan.constraints import violations
 from r2op.plan.operation import SubtaskPlanner, acm_of
 from r2op.plan.planner import PlannerOptions
 from r2op.plan.resolve import resolve_stack
+from r2op.robot.collision import Box, Capsule, Cylinder, Sphere, robot_shape
+from r2op.robot.collision import Shape as CollisionShapeType
 from r2op.robot.model import Robot
 from r2op.run.backend import (
     Backend,
@@ -49,7 +51,7 @@ from r2op.run.log import (
     read_log,
     state_objects,
 )
-from r2op.scene.world import Held, WorldState, pose_matrix
+from r2op.scene.world import Held, WorldState, collision_shape, pose_matrix
 from r2op.spec import models as spec
 from r2op.spec.load import LoadResult
 
@@ -164,52 +166,40 @@ def sim_objects(state: WorldState) -> list[SimObject]:
     return objects
 
 
-def _capsule_shape(a: FloatArray, b: FloatArray, radius: float) -> Shape:
-    axis = b - a
-    length = float(np.linalg.norm(axis))
-    pose = np.eye(4)
-    pose[:3, 3] = (a + b) / 2
-    if length > 1e-9:
-        z = axis / length
-        helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-        x = np.cross(helper, z)
-        x /= np.linalg.norm(x)
-        pose[:3, :3] = np.column_stack([x, np.cross(z, x), z])
-    return Shape("capsule", (radius, length), pose, (0.6, 0.7, 0.9, 0.6))
+_OBJECT_COLOUR = (0.55, 0.55, 0.55, 1.0)
+_ROBOT_COLOUR = (0.6, 0.7, 0.9, 0.6)
 
 
-def scene_entities(robot: Robot, state: WorldState) -> list[SceneEntity]:
-    """The scene for ``/scene``: objects' shapes and the robot's collision shapes."""
+def _drawn(shape: CollisionShapeType, colour: tuple[float, float, float, float]) -> Shape | None:
+    """A collision shape as a ``/scene`` primitive (meshes are not drawn)."""
+    if isinstance(shape, Box):
+        return Shape("box", tuple(shape.size), shape.pose, colour)
+    if isinstance(shape, Sphere):
+        return Shape("sphere", (shape.radius,), shape.pose, colour)
+    if isinstance(shape, Cylinder):
+        return Shape("cylinder", (shape.radius, shape.length), shape.pose, colour)
+    if isinstance(shape, Capsule):
+        return Shape("capsule", (shape.radius, shape.length), shape.pose, colour)
+    return None
+
+
+def scene_entities(robot: Robot, state: WorldState, folder: Path) -> list[SceneEntity]:
+    """The scene for ``/scene``: objects' shapes and the robot's collision shapes, each drawn
+    from the collision model the planner checks (mesh files relative to ``folder``)."""
     entities = []
     for name, obj in state.objects.items():
-        shapes: list[Shape] = []
-        for shape in obj.shapes:
-            pose = pose_matrix(shape.pose)
-            if isinstance(shape, spec.BoxShape):
-                shapes.append(Shape("box", tuple(shape.box), pose))
-            elif isinstance(shape, spec.SphereShape):
-                shapes.append(Shape("sphere", (shape.sphere,), pose))
-            elif isinstance(shape, spec.CylinderShape | spec.CapsuleShape):
-                size = shape.cylinder if isinstance(shape, spec.CylinderShape) else shape.capsule
-                kind: Any = "cylinder" if isinstance(shape, spec.CylinderShape) else "capsule"
-                shapes.append(Shape(kind, (size.radius, size.length), pose))
-        if shapes:
-            entities.append(SceneEntity(name, name, shapes, {"kind": "object"}))
+        shapes = [_drawn(collision_shape(s, folder), _OBJECT_COLOUR) for s in obj.shapes]
+        drawn = [s for s in shapes if s is not None]
+        if drawn:
+            entities.append(SceneEntity(name, name, drawn, {"kind": "object"}))
     margin = robot.description.collision_margin
     for link, primitives in robot.description.collision.items():
-        link_shapes = []
-        for primitive in primitives:
-            if primitive.capsule is not None:
-                c = primitive.capsule
-                link_shapes.append(_capsule_shape(np.array(c.a), np.array(c.b), c.radius + margin))
-            elif primitive.sphere is not None:
-                s = primitive.sphere
-                pose = np.eye(4)
-                pose[:3, 3] = s.center
-                link_shapes.append(
-                    Shape("sphere", (s.radius + margin,), pose, (0.6, 0.7, 0.9, 0.6))
-                )
-        entities.append(SceneEntity(f"collision:{link}", link, link_shapes, {"kind": "robot"}))
+        shapes = [_drawn(robot_shape(p, margin), _ROBOT_COLOUR) for p in primitives]
+        entities.append(
+            SceneEntity(
+                f"collision:{link}", link, [s for s in shapes if s is not None], {"kind": "robot"}
+            )
+        )
     return entities
 
 
@@ -390,7 +380,7 @@ class Runner:
         writer.attach_compiled(to_json(self.compiled))
         writer.attach_robot(self.robot)
         measured = backend.state()
-        writer.write_scene(measured.time, scene_entities(self.robot, state))
+        writer.write_scene(measured.time, scene_entities(self.robot, state, self.planner.folder))
         writer.write_state(
             measured.time, self.tree, measured.q, self.robot.joint_names, state_objects(measured)
         )

@@ -21,7 +21,7 @@ import pinocchio as pin
 from r2op.errors import FrameNotFound, R2opError
 from r2op.robot.collision import Box, Capsule, Cylinder, Mesh, SceneObject, Shape, Sphere
 from r2op.robot.kinematics import Kinematics
-from r2op.robot.model import Robot
+from r2op.robot.model import BASE_NQ, Robot
 from r2op.spec import models as spec
 
 FloatArray = npt.NDArray[np.float64]
@@ -185,12 +185,12 @@ def initial_state(
     poses = {name: pose_matrix(obj.pose) for name, obj in objects.items()}
     state = WorldState(q, dict(objects), poses)
     if start.base is not None:
-        q[:7] = pin.SE3ToXYZQUAT(pin.SE3(pose_matrix(start.base)))
+        q[:BASE_NQ] = pin.SE3ToXYZQUAT(pin.SE3(pose_matrix(start.base)))
     elif start.attach is not None:
         kin = Kinematics(robot)
         kin.update(q)
         link_in_base = kin.pose(start.attach.link, relative_to=None)  # base at identity
         frame_in_world = state.world_pose(start.attach.to, kin)
         base_in_world = frame_in_world @ np.linalg.inv(link_in_base)
-        q[:7] = pin.SE3ToXYZQUAT(pin.SE3(base_in_world))
+        q[:BASE_NQ] = pin.SE3ToXYZQUAT(pin.SE3(base_in_world))
     return state.with_q(q)

@@ -17,10 +17,12 @@ import pinocchio as pin
 import pytest
 from mcap.reader import make_reader
 
+from r2op.compile.compiler import compile_file
 from r2op.robot.model import Robot
 from r2op.run import schemas
 from r2op.run.backend import SimObject, SimulatedR2
 from r2op.run.log import FrameTree, RunLogWriter, SceneEntity, Shape, state_objects
+from r2op.run.runner import Runner
 from r2op.run.trajectory import Trajectory
 
 REPO = Path(__file__).resolve().parents[2]
@@ -84,11 +86,10 @@ def run_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return path
 
 
-def test_foxglove_messages_validate_against_the_official_schemas(
-    official: dict[str, dict[str, Any]], run_log: Path
-) -> None:
+def _validate(official: dict[str, dict[str, Any]], log: Path) -> dict[str, int]:
+    """Validate every Foxglove-typed message of ``log``; the count per schema."""
     counts: dict[str, int] = {}
-    with run_log.open("rb") as stream:
+    with log.open("rb") as stream:
         for schema, channel, message in make_reader(stream).iter_messages():
             assert schema is not None
             if schema.name not in official:
@@ -97,8 +98,28 @@ def test_foxglove_messages_validate_against_the_official_schemas(
             errors = sorted(validator.iter_errors(json.loads(message.data)), key=str)
             assert not errors, f"{channel.topic}: {errors[0].message} at {list(errors[0].path)}"
             counts[schema.name] = counts.get(schema.name, 0) + 1
+    return counts
+
+
+def test_foxglove_messages_validate_against_the_official_schemas(
+    official: dict[str, dict[str, Any]], run_log: Path
+) -> None:
+    counts = _validate(official, run_log)
     assert set(counts) == set(official)
     assert counts["foxglove.Log"] >= 6 and counts["foxglove.SceneUpdate"] == 1
+
+
+def test_a_real_run_log_validates_against_the_official_schemas(
+    official: dict[str, dict[str, Any]], tmp_path: Path
+) -> None:
+    """What ``r2op run`` writes: the scene drawn from the collision model, the motion."""
+    result = compile_file(REPO / "operations" / "first_reach.yaml")
+    assert result.compiled is not None and result.report is not None
+    log = tmp_path / "first.mcap"
+    run = Runner(result.compiled, result.report.load, Robot(result.compiled.robot), log=log)
+    assert run.run().status == "ok"
+    counts = _validate(official, log)
+    assert set(counts) == set(official)
 
 
 def test_our_schemas_carry_the_official_names_and_fields(
