@@ -21,9 +21,11 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -31,6 +33,9 @@ from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
 from r2op.plan.projection import ProjectionResult, Projector
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import BASE_NQ, Robot
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from planning import fixed
 
 LF, RF = "r2/left_leg/gripper/tip", "r2/right_leg/gripper/tip"
 LP, RP, WAIST = "r2/left_palm", "r2/right_palm", "r2/waist_center"
@@ -44,18 +49,6 @@ class Problem:
     seed: np.ndarray
     globals_: list[PoseConstraint]
     relatives: list[PoseConstraint]
-
-
-def _fixed(kin: Kinematics, link: str) -> PoseConstraint:
-    """A fixed link: 1 mm / 0.005 rad about its current world pose."""
-    return PoseConstraint(
-        f"fixed {link}",
-        FrameRef(link),
-        FrameRef.world(),
-        kin.pose(link),
-        PositionVolume.of_sphere(0.001),
-        np.full(3, 0.005),
-    )
 
 
 def _palm_goal(kin: Kinematics, rng: np.random.Generator) -> PoseConstraint:
@@ -82,16 +75,17 @@ def ctb(kin: Kinematics, rng: np.random.Generator) -> Stack:
         PositionVolume.of_sphere(0.005),
         np.full(3, 0.01),
     )
-    return [_fixed(kin, LF), _fixed(kin, RF), _palm_goal(kin, rng)], [hold]
+    return [fixed(kin, LF), fixed(kin, RF), _palm_goal(kin, rng)], [hold]
 
 
 def ctb_unreachable(kin: Kinematics, rng: np.random.Generator) -> Stack:
-    """The CTB stack with the left palm asked to sit 1.5 m from the right one: infeasible."""
+    """The CTB stack with the left palm asked to sit 3 m from the right one: beyond the
+    reach of both arms together (about 2 m), so infeasible."""
     globals_, (hold,) = ctb(kin, rng)
     target = hold.target.copy()
-    target[:3, 3] += [0.0, 1.5, 0.0]
+    target[:3, 3] += [0.0, 3.0, 0.0]
     return globals_, [
-        PoseConstraint("hold ctb (1.5 m)", hold.frame, hold.base, target, hold.position)
+        PoseConstraint("hold ctb (3 m)", hold.frame, hold.base, target, hold.position)
     ]
 
 
@@ -105,7 +99,7 @@ def argos(kin: Kinematics, rng: np.random.Generator) -> Stack:
         None,
         np.array([0.005, 0.005, np.inf]),
     )
-    return [_fixed(kin, LF), _palm_goal(kin, rng)], [gimbal]
+    return [fixed(kin, LF), _palm_goal(kin, rng)], [gimbal]
 
 
 def problems(

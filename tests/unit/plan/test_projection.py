@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from benchmarks.planning import fixed
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
 from r2op.plan.projection import (
     ProjectionOptions,
@@ -290,17 +291,6 @@ def test_floating_base_moves_only_when_active(planar3: Robot) -> None:
 # ---------------------------------------------------------------------- R2 stacks
 
 
-def _fixed(kin: Kinematics, link: str) -> PoseConstraint:
-    return PoseConstraint(
-        f"fixed {link}",
-        FrameRef(link),
-        FrameRef.world(),
-        kin.pose(link),
-        PositionVolume.of_sphere(0.001),
-        np.full(3, 0.005),
-    )
-
-
 def _r2_solution(r2: Robot, rng: np.random.Generator) -> np.ndarray:
     q = r2.configuration(pose="ready")
     q[BASE_NQ:] = np.clip(q[BASE_NQ:] + rng.normal(0, 0.1, r2.nv - BASE_NV), r2.lower, r2.upper)
@@ -337,7 +327,7 @@ def argos_stack(
         None,
         np.array([0.005, 0.005, INF]),
     )
-    return [_fixed(kin, LF), goal], [argos]
+    return [fixed(kin, LF), goal], [argos]
 
 
 def ctb_stack(
@@ -364,7 +354,7 @@ def ctb_stack(
         PositionVolume.of_sphere(0.005),
         np.full(3, 0.01),
     )
-    return [_fixed(kin, LF), _fixed(kin, RF), goal], [hold]
+    return [fixed(kin, LF), fixed(kin, RF), goal], [hold]
 
 
 @pytest.mark.parametrize("stack", [argos_stack, ctb_stack])
