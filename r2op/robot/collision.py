@@ -3,9 +3,10 @@
 Robot geometry comes from ``robot.yaml``'s ``collision:`` block: capsules and spheres in each
 link's frame, every radius padded by ``collision_margin``. Scene objects are plain data
 (:class:`SceneObject`, :class:`Shape` types) placed in the world frame; an attached object
-moves rigidly with a robot link. All of it goes into one pinocchio ``GeometryModel`` whose
-collision pairs are exactly the pairs the :class:`~r2op.robot.acm.AllowedCollisionMatrix`
-leaves enabled, checked through pinocchio's broad phase (a coal dynamic AABB tree).
+moves rigidly with a robot link. All of it goes into one pinocchio ``GeometryModel`` holding
+every pair of distinct bodies; the active ones are exactly the pairs the
+:class:`~r2op.robot.acm.AllowedCollisionMatrix` leaves enabled, checked through pinocchio's
+broad phase (a coal dynamic AABB tree). Changing the ACM or attaching only re-activates pairs.
 
 Poses are 4 × 4 homogeneous transforms ``T_a_b`` (frame b in frame a) in metres. Robot
 configurations ``q`` are :class:`~r2op.robot.model.Robot`'s (free-flyer base first).
@@ -319,10 +320,10 @@ def _se3(matrix: FloatArray) -> pin.SE3:
 class CollisionWorld:
     """The robot, scene objects and attached objects, checked pairwise through an ACM.
 
-    The world is mutable (objects can be added, attached, detached and the ACM replaced);
-    each change rebuilds the geometry model and broad phase (a few ms), so do them between
-    queries, not inside a planner's inner loop. Queries are not thread-safe: use one world
-    per thread.
+    The world is mutable: changing the ACM, attaching and detaching re-activate pairs
+    (under a millisecond); adding or removing an object rebuilds the geometry model and
+    broad phase (~20 ms). Do either between queries, not inside a planner's inner loop.
+    Queries are not thread-safe: use one world per thread.
 
     Args:
         robot: the robot, whose ``robot.yaml`` gives its collision geometry.
@@ -382,65 +383,116 @@ class CollisionWorld:
         self._objects[obj.name] = obj
 
     def _rebuild(self) -> None:
+        """Build the geometry model, its data and broad phase (after objects change).
+
+        Every pair with a scene object and every robot pair the ACM enables becomes a
+        collision pair; which of them are checked is set by :meth:`_activate`, so ACM
+        changes, attaching and detaching rebuild nothing unless the ACM enables a robot pair
+        that is not there (building the data of ~3,000 pairs takes ~12 ms; every robot pair
+        as a candidate would cost 8 % more per check).
+        """
         geom_model = pin.GeometryModel()
         owners: list[str] = []
-        static: list[bool] = []
         for k, (link, joint, frame_id, placement, geometry) in enumerate(self._robot_parts):
             geom_model.addGeometryObject(
                 pin.GeometryObject(f"{link}#{k}", joint, frame_id, placement, geometry)
             )
             owners.append(link)
-            static.append(False)
+        self._object_geoms: dict[str, list[tuple[int, FloatArray]]] = {}
         for obj in self._objects.values():
-            attachment = self._attached.get(obj.name)
-            if attachment is None:
-                joint, frame_id, base = 0, 0, obj.pose
-            else:
-                frame_id = self.robot.frame_id(attachment.link)
-                frame = self._model.frames[frame_id]
-                joint = frame.parentJoint
-                base = frame.placement.homogeneous @ attachment.object_in_link
+            geoms = self._object_geoms.setdefault(obj.name, [])
             for k, shape in enumerate(obj.shapes):
-                geom_model.addGeometryObject(
+                index = geom_model.addGeometryObject(
                     pin.GeometryObject(
-                        f"{obj.name}#{k}",
-                        joint,
-                        frame_id,
-                        _se3(base @ shape.pose),
-                        _coal_shape(shape),
+                        f"{obj.name}#{k}", 0, 0, _se3(obj.pose @ shape.pose), _coal_shape(shape)
                     )
                 )
+                geoms.append((index, np.array(shape.pose)))
                 owners.append(obj.name)
-                static.append(attachment is None)
         bodies = list(dict.fromkeys(owners))
         body_index = {name: i for i, name in enumerate(bodies)}
-        allowed = self._effective_acm().matrix(bodies)
         owner_ids = np.array([body_index[o] for o in owners], dtype=np.int64)
-        is_static = np.array(static, dtype=bool)
         n = len(owners)
         first, second = np.triu_indices(n, k=1)
-        keep = (owner_ids[first] != owner_ids[second]) & ~(is_static[first] & is_static[second])
-        keep &= ~allowed[owner_ids[first], owner_ids[second]]
-        active = np.zeros((n, n), dtype=bool)
-        active[first[keep], second[keep]] = True
-        geom_model.setCollisionPairs(active, True)
-        geom_data = geom_model.createData()
-        # A second data set for diagnostics, with contact (penetration) computation on.
-        diag_data = geom_model.createData()
-        for request in diag_data.collisionRequests:
-            request.enable_contact = True
+        is_robot = np.array([o not in self._objects for o in bodies], dtype=bool)
+        robot_pair = is_robot[owner_ids[first]] & is_robot[owner_ids[second]]
+        enabled = ~self._acm.matrix(bodies)[owner_ids[first], owner_ids[second]]
+        keep = (owner_ids[first] != owner_ids[second]) & (enabled | ~robot_pair)
+        candidates = np.zeros((n, n), dtype=bool)
+        candidates[first[keep], second[keep]] = True
+        geom_model.setCollisionPairs(candidates, True)
         # The manager holds raw pointers to geom_model/geom_data: keep them alive with it.
         self._geom_model = geom_model
-        self._geom_data = geom_data
-        self._diag_data = diag_data
+        self._geom_data = geom_model.createData()
+        self._diag_data: pin.GeometryData | None = None
         self._owners = owners
+        self._bodies = bodies
+        self._owner_ids = owner_ids
+        self._is_robot = is_robot
         self._manager = (
             pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(
-                self._model, geom_model, geom_data
+                self._model, geom_model, self._geom_data
             )
             if self._broad_phase
             else None
         )
+        for name in self._attached:
+            self._place(name)
+        self._activate()
+
+    def _place(self, name: str) -> None:
+        """Put object ``name``'s geometry on its carrying link, or in the world."""
+        obj = self._objects[name]
+        attachment = self._attached.get(name)
+        if attachment is None:
+            joint, frame_id, base = 0, 0, obj.pose
+        else:
+            frame_id = self.robot.frame_id(attachment.link)
+            frame = self._model.frames[frame_id]
+            joint = frame.parentJoint
+            base = frame.placement.homogeneous @ attachment.object_in_link
+        for index, shape_pose in self._object_geoms[name]:
+            geometry = self._geom_model.geometryObjects[index]
+            geometry.parentJoint = joint
+            geometry.parentFrame = frame_id
+            geometry.placement = _se3(base @ shape_pose)
+
+    def _activate(self) -> None:
+        """Check exactly the pairs the ACM (with attached objects' allowances) enables."""
+        static = np.array(
+            [o in self._objects and o not in self._attached for o in self._bodies], dtype=bool
+        )
+        allowed = self._effective_acm().matrix(self._bodies)
+        robot_enabled = ~allowed & np.logical_and.outer(self._is_robot, self._is_robot)
+        np.fill_diagonal(robot_enabled, False)
+        allowed |= np.logical_and.outer(static, static)
+        pairs = self._geom_model.collisionPairs
+        first = np.fromiter((p.first for p in pairs), dtype=np.int64, count=len(pairs))
+        second = np.fromiter((p.second for p in pairs), dtype=np.int64, count=len(pairs))
+        ids = self._owner_ids
+        self._active = ~allowed[ids[first], ids[second]]
+        candidate = np.zeros_like(robot_enabled)
+        candidate[ids[first], ids[second]] = True
+        if (robot_enabled & ~(candidate | candidate.T)).any():
+            self._rebuild()  # the ACM enables a robot pair that is not a candidate
+            return
+        n = len(self._owners)
+        active = np.zeros((n, n), dtype=bool)
+        active[first[self._active], second[self._active]] = True
+        self._active_matrix = active
+        self._geom_data.setActiveCollisionPairs(self._geom_model, active, True)
+        if self._diag_data is not None:
+            self._diag_data.setActiveCollisionPairs(self._geom_model, active, True)
+
+    def _diagnostics_data(self) -> pin.GeometryData:
+        """A second data set for diagnostics, with contact (penetration) computation on."""
+        if self._diag_data is None:
+            data = self._geom_model.createData()
+            for request in data.collisionRequests:
+                request.enable_contact = True
+            data.setActiveCollisionPairs(self._geom_model, self._active_matrix, True)
+            self._diag_data = data
+        return self._diag_data
 
     def _effective_acm(self) -> AllowedCollisionMatrix:
         acm = self._acm
@@ -460,7 +512,7 @@ class CollisionWorld:
     def set_acm(self, acm: AllowedCollisionMatrix) -> None:
         """Use ``acm`` from now on."""
         self._acm = acm
-        self._rebuild()
+        self._activate()
 
     @property
     def links(self) -> tuple[str, ...]:
@@ -485,7 +537,7 @@ class CollisionWorld:
     @property
     def pair_count(self) -> int:
         """Number of primitive pairs checked (those the ACM leaves enabled)."""
-        return len(self._geom_model.collisionPairs)
+        return int(np.count_nonzero(self._active))
 
     def add_object(self, obj: SceneObject) -> None:
         """Add a scene object at its world pose."""
@@ -515,7 +567,8 @@ class CollisionWorld:
         link_in_world = self._link_pose(link, q)
         object_in_link = np.linalg.inv(link_in_world) @ obj.pose
         self._attached[name] = _Attachment(link, object_in_link, tuple(touch_links))
-        self._rebuild()
+        self._place(name)
+        self._activate()
 
     def detach(self, name: str, q: FloatArray) -> None:
         """Leave attached object ``name`` in the world where its link holds it at ``q``."""
@@ -525,7 +578,8 @@ class CollisionWorld:
             raise CollisionWorldError(f"{name} is not attached")
         object_in_world = self._link_pose(attachment.link, q) @ attachment.object_in_link
         self._objects[name] = self._objects[name].moved(object_in_world)
-        self._rebuild()
+        self._place(name)
+        self._activate()
 
     def object_pose(self, name: str, q: FloatArray) -> FloatArray:
         """``T_world_object`` of object ``name`` at configuration ``q`` [m]."""
@@ -566,15 +620,17 @@ class CollisionWorld:
 
         Tests every enabled pair (no early exit), so it is slower than :meth:`in_collision`.
         """
-        pin.computeCollisions(self._model, self._data, self._geom_model, self._diag_data, q, False)
+        data = self._diagnostics_data()
+        pin.computeCollisions(self._model, self._data, self._geom_model, data, q, False)
         deepest: dict[tuple[str, str], float] = {}
-        for k, pair in enumerate(self._geom_model.collisionPairs):
-            result = self._diag_data.collisionResults[k]
+        for k in np.flatnonzero(self._active).tolist():
+            result = data.collisionResults[k]
             if not result.isCollision():
                 continue
             depth = (
                 -float(result.getContact(0).penetration_depth) if result.numContacts() > 0 else 0.0
             )
+            pair = self._geom_model.collisionPairs[k]
             a, b = self._owners[pair.first], self._owners[pair.second]
             key = (a, b) if a <= b else (b, a)
             deepest[key] = max(deepest.get(key, 0.0), depth)
@@ -584,20 +640,23 @@ class CollisionWorld:
 
     def min_clearance(self, q: FloatArray) -> Clearance | None:
         """The closest enabled pair of bodies at ``q`` (``None`` when no pair is checked)."""
-        if not len(self._geom_model.collisionPairs):
+        if not self._active.any():
             return None
-        pin.computeDistances(self._model, self._data, self._geom_model, self._diag_data, q)
+        data = self._diagnostics_data()
+        pin.computeDistances(self._model, self._data, self._geom_model, data, q)
         best_k, best = -1, np.inf
-        for k, result in enumerate(self._diag_data.distanceResults):
-            if result.min_distance < best:
-                best_k, best = k, float(result.min_distance)
+        for k in np.flatnonzero(self._active).tolist():
+            distance = data.distanceResults[k].min_distance
+            if distance < best:
+                best_k, best = k, float(distance)
         pair = self._geom_model.collisionPairs[best_k]
         return Clearance(self._owners[pair.first], self._owners[pair.second], best)
 
     def enabled_pairs(self) -> list[tuple[str, str]]:
         """The body pairs checked, sorted, each once (``a < b``)."""
         out = set()
-        for pair in self._geom_model.collisionPairs:
+        for k in np.flatnonzero(self._active).tolist():
+            pair = self._geom_model.collisionPairs[k]
             a, b = self._owners[pair.first], self._owners[pair.second]
             out.add((a, b) if a <= b else (b, a))
         return sorted(out)

@@ -252,3 +252,40 @@ def test_static_objects_are_not_checked_against_each_other(r2: Robot) -> None:
     overlapping = [_box_at("a", np.array([3.0, 0, 0])), _box_at("b", np.array([3.0, 0, 0]))]
     world = CollisionWorld(r2, overlapping)
     assert not world.in_collision(r2.configuration())
+
+
+def test_forbidding_an_allowed_robot_pair_checks_it(r2: Robot) -> None:
+    """A robot pair allowed by a rule when the world was built (so not among its candidate
+    pairs) is checked once a later ACM forbids it, and unchecked again when allowed."""
+    q = r2.configuration(pose="ready")
+    a, b = "r2/backpack", "r2/waist_center"  # adjacent links, overlapping at their joint
+    world = CollisionWorld(r2, acm=AllowedCollisionMatrix().allow("*", "*"))
+    assert world.pair_count == 0
+    world.set_acm(world.acm.forbid(a, b))
+    assert world.in_collision(q)
+    assert world.enabled_pairs() == [(a, b)]
+    world.set_acm(world.acm.allow(a, b))
+    assert not world.in_collision(q)
+    assert world.pair_count == 0
+
+
+def test_acm_changes_and_attachments_agree_with_a_fresh_world(r2: Robot, ready: np.ndarray) -> None:
+    """Re-activating pairs in place gives the verdicts of a world built from scratch."""
+    rng = np.random.default_rng(3)
+    centre = _palm_centre(r2, ready)
+    objects = [
+        _box_at("tool", centre, side=0.03),
+        _box_at("crate", centre + np.array([0.0, 0.0, 0.15]), side=0.1),
+    ]
+    edited = CollisionWorld(r2, objects)
+    edited.attach("tool", "r2/left_palm", ready, touch_links=[HAND])
+    edited.set_acm(edited.acm.allow("crate", "r2/left_palm"))
+    fresh = CollisionWorld(r2, objects, edited.acm)
+    fresh.attach("tool", "r2/left_palm", ready, touch_links=[HAND])
+    assert edited.enabled_pairs() == fresh.enabled_pairs()
+    assert edited.pair_count == fresh.pair_count
+    for _ in range(60):
+        q = ready.copy()
+        q[7:] = np.clip(q[7:] + rng.uniform(-0.4, 0.4, r2.nv - 6), r2.lower, r2.upper)
+        assert edited.in_collision(q) == fresh.in_collision(q)
+        assert edited.contacts(q) == fresh.contacts(q)
