@@ -42,6 +42,7 @@ Conventions (the "target frame" t is the constraint's target pose ``T_i_t`` in t
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Literal, NamedTuple
 
@@ -332,6 +333,43 @@ def _twist(r_err: FloatArray, axis: int) -> tuple[float, FloatArray]:
     return 2.0 * math.atan2(va, w), gradient / norm_sq
 
 
+def _swing_many(r_err: FloatArray, axis: int, rows: Sequence[int]) -> list[FloatArray]:
+    """Components ``rows`` of the swing vectors of n rotations ``r_err`` (n × 3 × 3)."""
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    u = r_err[:, :, axis]
+    c = np.zeros((len(r_err), 3))
+    c[:, i], c[:, j] = -u[:, j], u[:, i]
+    sigma = np.hypot(c[:, i], c[:, j])
+    cos_t = u[:, axis]
+    theta = np.arctan2(sigma, cos_t)
+    f = np.where(theta < _SMALL_ANGLE, 1.0 + theta * theta / 6, theta / np.maximum(sigma, 1e-300))
+    swing = f[:, None] * c
+    flipped = (sigma < 1e-12) & (cos_t < 0)  # the swing direction is undefined: as _swing
+    swing[flipped] = np.pi * _EYE3[i]
+    return [swing[:, k] for k in rows]
+
+
+def _twist_size_many(r_err: FloatArray, axis: int) -> FloatArray:
+    """``|τ|`` [rad], the size of the twist about ``e_axis`` of n rotations (as :func:`_twist`).
+
+    With the unit quaternion ``(w, v)``, ``w ≥ 0``: ``4w² = 1 + tr R``, ``4v_a² = 1 + 2R_aa − tr R``
+    and ``4 w v_a = R_kj − R_jk``; the larger of ``w``, ``|v_a|`` is taken from its square and
+    the other from the product, which keeps both accurate.
+    """
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    trace = np.einsum("nii->n", r_err)
+    w_sq = np.maximum(1.0 + trace, 0.0) / 4
+    va_sq = np.maximum(1.0 + 2 * r_err[:, axis, axis] - trace, 0.0) / 4
+    product = np.abs(r_err[:, j, i] - r_err[:, i, j]) / 4
+    w_big = w_sq >= va_sq
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = np.where(w_big, np.sqrt(w_sq), product / np.sqrt(va_sq))
+        va = np.where(w_big, product / np.sqrt(w_sq), np.sqrt(va_sq))
+    undefined = w_sq + va_sq < 1e-18  # a half-turn swing: the twist is undefined, as _twist
+    out: FloatArray = np.where(undefined, 0.0, 2.0 * np.arctan2(va, w))
+    return out
+
+
 def _transform(matrix: FloatArray) -> tuple[FloatArray, FloatArray] | None:
     """``(R, p)`` of a 4 × 4 transform, or ``None`` for the identity."""
     if np.array_equal(matrix, np.eye(4)):
@@ -500,6 +538,72 @@ class BoundConstraint:
                 weights[n_pos:, 3:] = rot_jac @ world_to_target
             jac = self._jacobian(kin, weights, lever_f, pf - pb + lever_b, columns)
         return Evaluation(x, jac, residual, error, position_violation, orientation_violation, n_pos)
+
+    def violations_many(
+        self, placements: Mapping[int, tuple[FloatArray, FloatArray]], n: int
+    ) -> tuple[FloatArray, FloatArray]:
+        """Position [m] and orientation [rad] violations (each (n,)) at n configurations.
+
+        ``placements`` holds the world rotations (n × 3 × 3) and positions (n × 3) of the
+        constraint's links (:meth:`Kinematics.placements`); the values are those of
+        :meth:`evaluate`'s ``position_violation`` and ``orientation_violation``, computed
+        for all configurations at once.
+        """
+        rf, pf = self._placed_many(placements, self.frame_id, self._frame_offset, n)
+        rb, pb = self._placed_many(placements, self.base_id, self._base_offset, n)
+        world_to_target = self._target_rotation_t @ np.swapaxes(rb, 1, 2)
+        position = np.zeros(n)
+        orientation = np.zeros(n)
+        if self.n_position:
+            xp = np.einsum("nij,nj->ni", world_to_target, pf - pb) - self._target_shift
+            position = self._outside_many(xp)
+        if self.n_orientation:
+            r_err = world_to_target @ rf
+            rows: list[FloatArray] = []
+            if self._mode != "twist":
+                rows += _swing_many(r_err, self._axis, self._swing_axes)
+            if self._mode != "swing":
+                rows.append(_twist_size_many(r_err, self._axis))
+            excess = np.abs(np.array(rows)) - np.array(self._tolerances)[:, None]
+            orientation = np.maximum(excess.max(axis=0), 0.0)
+        return position, orientation
+
+    @staticmethod
+    def _placed_many(
+        placements: Mapping[int, tuple[FloatArray, FloatArray]],
+        frame_id: int | None,
+        offset: _Offset,
+        n: int,
+    ) -> tuple[FloatArray, FloatArray]:
+        """World rotations and positions of a frame (a link and an offset) at n states."""
+        if frame_id is None:
+            if offset is None:
+                return np.broadcast_to(_EYE3, (n, 3, 3)), np.zeros((n, 3))
+            return np.broadcast_to(offset[0], (n, 3, 3)), np.broadcast_to(offset[1], (n, 3))
+        rotation, position = placements[frame_id]
+        if offset is None:
+            return rotation, position
+        return rotation @ offset[0], position + rotation @ offset[1]
+
+    def _outside_many(self, x: FloatArray) -> FloatArray:
+        """Distance [m] of each offset ``x`` (n × 3, target axes) outside the volume."""
+        volume = self.volume
+        assert volume is not None
+        if volume.kind == "box":
+            excess = np.maximum(np.abs(x) - np.array(self._half), 0.0)
+            out: FloatArray = np.sqrt(np.einsum("ni,ni->n", excess, excess))
+            return out
+        if volume.kind == "sphere":
+            assert volume.radius is not None
+            outside: FloatArray = np.maximum(np.linalg.norm(x, axis=1) - volume.radius, 0.0)
+            return outside
+        if volume.kind == "cylinder":
+            assert volume.radius is not None and volume.length is not None
+            radial = np.maximum(np.hypot(x[:, 0], x[:, 1]) - volume.radius, 0.0)
+            axial = np.maximum(np.abs(x[:, 2]) - volume.length / 2, 0.0)
+            return np.hypot(radial, axial)
+        scratch = np.zeros(3)
+        return np.array([self._position_terms(xk, 1.0, scratch, scratch.copy()) for xk in x])
 
     def _jacobian(
         self,

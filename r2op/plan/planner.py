@@ -30,7 +30,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
 import numpy as np
@@ -94,6 +94,9 @@ class PlannerOptions:
         goal_samples: goal configurations planned to (a goal set).
         goal_attempts: seeds projected at most to find them.
         goal_sigma: Gaussian noise [rad] of the goal seeds about the start.
+        goal_restarts: random restarts of one goal seed's projection; few, since the next
+            seed is itself a fresh random start (a stalled seed costs ~30 iterations a
+            restart).
         delta: step of OMPL's discrete geodesic, also the edge check resolution [rad, m].
         range: longest tree extension of RRTConnect in ambient units (0 = OMPL's default,
             a fifth of the space's extent).
@@ -121,6 +124,7 @@ class PlannerOptions:
     goal_samples: int = 4
     goal_attempts: int = 40
     goal_sigma: float = 0.5
+    goal_restarts: int = 1
     delta: float = 0.05
     range: float = 0.0
     intermediate_states: bool = False
@@ -268,6 +272,20 @@ class _Stack:
         return max((p for _, p, _ in items), default=0.0), max(
             (o for _, _, o in items), default=0.0
         )
+
+    def worst_many(self, qs: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Largest position [m] and orientation [rad] violation at each of ``qs`` (N × nq)."""
+        n = len(qs)
+        position, orientation = np.zeros(n), np.zeros(n)
+        if not self.bound:
+            return position, orientation
+        ids = [f for b in self.bound for f in (b.frame_id, b.base_id) if f is not None]
+        placements = self.kin.placements(qs, ids)
+        for bound in self.bound:
+            p, o = bound.violations_many(placements, n)
+            np.maximum(position, p, out=position)
+            np.maximum(orientation, o, out=orientation)
+        return position, orientation
 
     def satisfied(self, q: FloatArray, tolerance: tuple[float, float]) -> bool:
         position, orientation = self.worst(q)
@@ -462,7 +480,10 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
         goal_r = tuple(_as_equality(c) if c.name in names else c for c in goal_r)
     goal_joints = tuple(n for n in space.joint_names if robot.q_index(n) not in joint_goal)
     goal_projector = _BoundProjector(
-        robot, goal_joints, floating_base=problem.floating_base, options=options.projection
+        robot,
+        goal_joints,
+        floating_base=problem.floating_base,
+        options=replace(options.projection, max_restarts=options.goal_restarts),
     )
     goal_stack = _Stack(goal_projector, goal_g, goal_r, options.ordering)
     trivial = goal_stack.satisfied(start, tolerance) and all(
@@ -719,18 +740,14 @@ def _finish(
             failure = f"time parameterisation failed: {error}"
             break
         xs = np.clip(timed.x, space.lower, space.upper)
-        bad: list[int] = []
-        worst_p, worst_o = at_start
-        collision = None
-        for k, x in enumerate(xs):
-            q = space.to_q(x)
-            p, o = changing.worst(q)
-            worst_p, worst_o = max(worst_p, p), max(worst_o, o)
-            collides = user_valid is not None and not user_valid(q)
-            if p > allowance[0] or o > allowance[1] or collides:
-                bad.append(k)
-                if collision is None and collides:
-                    collision = k
+        qs = np.array([space.to_q(x) for x in xs])
+        positions, orientations = changing.worst_many(qs)
+        worst_p = max(at_start[0], float(positions.max(initial=0.0)))
+        worst_o = max(at_start[1], float(orientations.max(initial=0.0)))
+        collides = np.array([user_valid is not None and not user_valid(q) for q in qs], bool)
+        violated = (positions > allowance[0]) | (orientations > allowance[1]) | collides
+        bad = np.flatnonzero(violated).tolist()
+        collision = int(np.argmax(collides)) if collides.any() else None
         samples_checked += len(xs)
         if not bad:
             failure = None
@@ -738,7 +755,11 @@ def _finish(
         failure = (
             f"{len(bad)} of {len(xs)} trajectory samples violate the path stack or collide "
             f"(worst {worst_p:.3g} m / {worst_o:.3g} rad"
-            + (f", first collision at {timed.times[collision]:.3f} s" if collision else "")
+            + (
+                f", first collision at {timed.times[collision]:.3f} s"
+                if collision is not None
+                else ""
+            )
             + ")"
         )
         if refinements >= options.max_refinements:
@@ -759,7 +780,7 @@ def _finish(
     )
     if failure is not None:
         return _result("failed", robot, began, failure, detail, **stats)
-    q_samples = np.array([space.to_q(x) for x in xs])
+    q_samples = qs
     v_samples = np.array([space.velocity(x, xd) for x, xd in zip(xs, timed.xdot, strict=True)])
     trajectory = Trajectory(timed.times, q_samples, v_samples, robot.joint_names)
     q_waypoints = np.array([space.to_q(x) for x in waypoints])

@@ -11,6 +11,8 @@ velocity vectors ``v`` to twists ``[linear; angular]`` (6 × nv):
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
@@ -48,6 +50,24 @@ class Kinematics:
         """Compute placements and joint Jacobians at ``q`` (then query :meth:`jacobian`)."""
         pin.computeJointJacobians(self.model, self.data, q)
         pin.updateFramePlacements(self.model, self.data)
+
+    def placements(
+        self, qs: FloatArray, frame_ids: Sequence[int]
+    ) -> dict[int, tuple[FloatArray, FloatArray]]:
+        """World rotations (N × 3 × 3) and positions (N × 3 [m]) of ``frame_ids`` at each
+        of the N configurations ``qs`` (N × nq); only those frames are placed."""
+        n = len(qs)
+        ids = list(dict.fromkeys(frame_ids))
+        out = {f: (np.empty((n, 3, 3)), np.empty((n, 3))) for f in ids}
+        model, data = self.model, self.data
+        for k, q in enumerate(qs):
+            pin.forwardKinematics(model, data, q)
+            for f in ids:
+                placement = pin.updateFramePlacement(model, data, f)
+                rotations, positions = out[f]
+                rotations[k] = placement.rotation
+                positions[k] = placement.translation
+        return out
 
     def placement(self, frame_id: int) -> pin.SE3:
         """World placement of frame ``frame_id`` (after :meth:`update`)."""

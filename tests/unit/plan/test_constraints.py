@@ -428,3 +428,51 @@ def test_unknown_link_raises_frame_not_found(planar3: Robot) -> None:
     c = PoseConstraint("c", FrameRef("tipp"), FrameRef.world(), np.eye(4))
     with pytest.raises(FrameNotFound, match="tip"):
         cs.bind(planar3, c)
+
+
+@pytest.mark.parametrize("robot_name", ["planar3", "r2c6"])
+@pytest.mark.parametrize("pair", ["global", "relative", "offsets-global", "offsets-relative"])
+@pytest.mark.parametrize("case", list(CASES))
+def test_batched_violations_equal_one_at_a_time(
+    robot_name: str, pair: str, case: str, planar3: Robot, r2: Robot
+) -> None:
+    """``violations_many`` on n configurations gives ``evaluate``'s violations, in and out."""
+    robot = planar3 if robot_name == "planar3" else r2
+    kin = Kinematics(robot)
+    q0 = _random_state(robot, seed=3 + len(case))
+    kin.update(q0)
+    frame, base = PAIRS[robot_name][pair]
+    _, volume, tolerance = CASES[case]
+    # Half the states near the target (satisfied or barely violated), half far from it.
+    constraint = _constraint_at(kin, frame, base, np.eye(4), volume, tolerance)
+    bound = BoundConstraint(robot, constraint)
+    rng = np.random.default_rng(len(pair))
+    qs = []
+    for k in range(40):
+        dv = rng.normal(0.0, 0.02 if k % 2 else 0.6, robot.nv)
+        qs.append(pin.integrate(robot.model, q0, dv))
+    ids = [f for f in (bound.frame_id, bound.base_id) if f is not None]
+    position, orientation = bound.violations_many(kin.placements(np.array(qs), ids), len(qs))
+    expected = []
+    for q in qs:
+        kin.update(q)
+        e = bound.evaluate(kin, jacobian=False)
+        expected.append((e.position_violation, e.orientation_violation))
+    np.testing.assert_allclose(position, [p for p, _ in expected], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(orientation, [o for _, o in expected], rtol=0, atol=1e-12)
+    if robot_name == "r2c6":  # (a planar arm never tilts out of its plane)
+        assert any(p + o == 0 for p, o in expected) and any(p + o > 0 for p, o in expected)
+
+
+def test_batched_twist_near_a_half_turn_matches(r2: Robot) -> None:
+    """The twist size stays accurate where the quaternion's w or v_a is small."""
+    from r2op.plan.constraints import _twist, _twist_size_many
+
+    rng = np.random.default_rng(5)
+    rotations = [pin.exp3(rng.normal(size=3)) for _ in range(50)]
+    rotations += [pin.exp3(np.array([0.0, 0.0, np.pi - d])) for d in (1e-9, 1e-6, 1e-3)]
+    rotations += [pin.exp3(np.array([0.0, 0.0, d])) for d in (0.0, 1e-9, 1e-6)]
+    for axis in range(3):
+        sizes = _twist_size_many(np.array(rotations), axis)
+        expected = [abs(_twist(r, axis)[0]) for r in rotations]
+        np.testing.assert_allclose(sizes, expected, rtol=0, atol=1e-12)
