@@ -64,6 +64,8 @@ def sample_goals(
     seed_joints: IntArray,
     joint_goal: Mapping[int, float] | None = None,
     separation: float = 1e-3,
+    shrink: float = 0.7,
+    min_scale: float = 0.25,
 ) -> GoalSampling:
     """Project seeds onto the goal stack until ``samples`` distinct valid goals are found.
 
@@ -81,6 +83,10 @@ def sample_goals(
         seed_joints: q indices of the joints the noise moves (the projector's joints).
         joint_goal: q index → angle [rad] set in every seed (a joint-space goal).
         separation: goals closer than this (largest coordinate difference) are duplicates.
+        shrink: after each goal found in collision the noise is multiplied by this (the
+            start is collision-free, so nearer seeds collide less: the CTB carry found its 4
+            goals in 17 seeds instead of 39); a valid goal resets it.
+        min_scale: the noise is never shrunk below ``min_scale × sigma``.
     """
     began = time.perf_counter()
     start = space.start
@@ -93,6 +99,7 @@ def sample_goals(
     last_reason = None
     iterations = 0
     tried = 0
+    collided = 0  # goals in collision since the last valid one: seeds move closer to the start
     while tried < attempts and len(goals) < samples:
         seed = start.copy()
         if joint_goal:
@@ -104,7 +111,8 @@ def sample_goals(
                 # collide, say): restart from seeds anywhere within the joint limits.
                 seed[seed_joints] = rng.uniform(lower, upper)
             else:
-                noise = rng.normal(0.0, sigma, len(seed_joints))
+                scale = max(shrink**collided, min_scale)
+                noise = rng.normal(0.0, sigma * scale, len(seed_joints))
                 seed[seed_joints] = np.clip(seed[seed_joints] + noise, lower, upper)
         tried += 1
         result = project(seed, rng)
@@ -122,11 +130,13 @@ def sample_goals(
         if problem is not None:
             failures[problem] += 1
             last_reason = problem
+            collided += problem == "collision"
             continue
         if any(np.max(np.abs(x - space.to_x(g))) < separation for g in goals):
             failures["duplicate"] += 1
             continue
         goals.append(q)
+        collided = 0
     return GoalSampling(
         tuple(goals),
         tried,
