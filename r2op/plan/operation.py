@@ -134,6 +134,8 @@ class SubtaskPlanner:
     def __post_init__(self) -> None:
         self.kin = Kinematics(self.robot)
         self.folder = Path(self.compiled.file).resolve().parent
+        self._world: CollisionWorld | None = None
+        self._world_objects: tuple[tuple[str, object], ...] = ()
 
     def initial_state(self, load: LoadResult) -> WorldState:
         """The world at the operation's start."""
@@ -202,13 +204,25 @@ class SubtaskPlanner:
         self, subtask: CompiledSubtask, state: WorldState, step: int | None = None
     ) -> CollisionWorld:
         """The robot and objects of ``state`` with the subtask's ACM (of waypoint ``step``)
-        and the held objects attached."""
+        and the held objects attached.
+
+        One world serves every subtask (building one takes ~40 ms): while the same objects
+        exist, it is brought to ``state`` by moving them and re-activating pairs, so a
+        world returned earlier changes too.
+        """
         self.kin.update(state.q)
-        world = CollisionWorld(
-            self.robot,
-            state.collision_objects(self.folder, self.kin),
-            acm_of(self.robot, subtask, step),
-        )
+        acm = acm_of(self.robot, subtask, step)
+        objects = tuple((name, obj) for name, obj in state.objects.items() if obj.shapes)
+        world = self._world
+        if world is None or objects != self._world_objects:
+            world = CollisionWorld(self.robot, state.collision_objects(self.folder, self.kin), acm)
+            self._world, self._world_objects = world, objects
+        else:
+            for name in world.attached:
+                world.detach(name, state.q)
+            for name, _ in objects:
+                world.move_object(name, state.object_pose(name, self.kin))
+            world.set_acm(acm)
         for name, held in state.held.items():
             if name in world.objects:
                 world.attach(name, held.link, state.q)

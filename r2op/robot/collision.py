@@ -581,6 +581,14 @@ class CollisionWorld:
         self._place(name)
         self._activate()
 
+    def move_object(self, name: str, pose: FloatArray) -> None:
+        """Put scene object ``name`` (not attached) at world ``pose`` (``T_world_object``)."""
+        obj = self._require(name)
+        if name in self._attached:
+            raise CollisionWorldError(f"{name} is attached to {self._attached[name].link}")
+        self._objects[name] = obj.moved(np.asarray(pose, dtype=float))
+        self._place(name)
+
     def object_pose(self, name: str, q: FloatArray) -> FloatArray:
         """``T_world_object`` of object ``name`` at configuration ``q`` [m]."""
         obj = self._require(name)

@@ -289,3 +289,15 @@ def test_acm_changes_and_attachments_agree_with_a_fresh_world(r2: Robot, ready: 
         q[7:] = np.clip(q[7:] + rng.uniform(-0.4, 0.4, r2.nv - 6), r2.lower, r2.upper)
         assert edited.in_collision(q) == fresh.in_collision(q)
         assert edited.contacts(q) == fresh.contacts(q)
+
+
+def test_a_moved_object_is_checked_where_it_now_is(r2: Robot, ready: np.ndarray) -> None:
+    centre = _palm_centre(r2, ready)
+    world = CollisionWorld(r2, [_box_at("box", centre + np.array([2.0, 0.0, 0.0]))])
+    assert not world.in_collision(ready)
+    world.move_object("box", _at(centre))
+    assert world.in_collision(ready)
+    assert np.allclose(world.objects["box"].pose, _at(centre))
+    world.attach("box", "r2/left_palm", ready, touch_links=[HAND])
+    with pytest.raises(CollisionWorldError, match="attached"):
+        world.move_object("box", _at(centre))
