@@ -203,7 +203,7 @@ def plan(
     allow_outside: Annotated[bool, typer.Option(help="Allow files outside its folder.")] = False,
 ) -> None:
     """Plan every subtask, each from the previous plan's end state; summarise the plans."""
-    from r2op.plan.operation import SubtaskPlan, plan_data, plan_operation
+    from r2op.plan.operation import SubtaskPlan, plan_json, plan_operation
     from r2op.plan.render import plan_table
     from r2op.progress import SubtaskProgress
     from r2op.robot.model import Robot
@@ -231,7 +231,7 @@ def plan(
         )
     console.print(plan_table(planned))
     if out is not None:
-        out.write_text(json.dumps(plan_data(planned), indent=1) + "\n", encoding="utf-8")
+        out.write_text(plan_json(planned), encoding="utf-8")
         errors.print(f"wrote {out}")
     failure = planned.failure
     if failure is not None:

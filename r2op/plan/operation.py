@@ -15,6 +15,7 @@ plan from the *measured* state instead of the planned one.
 
 from __future__ import annotations
 
+import json
 import math
 import time
 from collections.abc import Callable, Iterable, Sequence
@@ -449,6 +450,23 @@ def plan_operation(
 
 def _skipped(subtask: CompiledSubtask, q: FloatArray) -> SubtaskPlan:
     return SubtaskPlan(subtask.index, subtask.name, subtask.kind, "skipped", (), q, q, 0.0)
+
+
+def plan_json(result: OperationPlan) -> str:
+    """:func:`plan_data` as JSON text: nested objects indented, each row of numbers (a
+    trajectory sample) on one line — deterministic, diffable, and written by the C encoder
+    (a CTB plan of 20 MB took 2 s indented value by value)."""
+    return _json(plan_data(result), "") + "\n"
+
+
+def _json(value: Any, indent: str) -> str:
+    inner = indent + " "
+    if isinstance(value, dict) and value:
+        items = (f"{inner}{json.dumps(str(k))}: {_json(v, inner)}" for k, v in value.items())
+        return "{\n" + ",\n".join(items) + f"\n{indent}}}"
+    if isinstance(value, list) and value and isinstance(value[0], dict | list):
+        return "[\n" + ",\n".join(inner + _json(v, inner) for v in value) + f"\n{indent}]"
+    return json.dumps(value, separators=(", ", ": "))
 
 
 def plan_data(result: OperationPlan) -> dict[str, Any]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 import subprocess
 from pathlib import Path
@@ -74,3 +75,24 @@ def test_resuming_from_a_file_that_is_not_a_log_is_a_usage_error(tmp_path: Path)
     )
     assert done.returncode == 2, done.stderr
     assert "not a readable run log" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_plan_output_is_byte_identical_across_runs_and_reads_back(tmp_path: Path) -> None:
+    """``plan -o``: the same operation and seed give the same file; trajectories load."""
+    from r2op.run.trajectory import Trajectory
+
+    operation = REPO / "operations" / "first_reach.yaml"
+    first, second = tmp_path / "a.json", tmp_path / "b.json"
+    for out in (first, second):
+        done = r2op("plan", operation, "-o", out)
+        assert done.returncode == 0, done.stderr
+    text = first.read_text()
+    assert text == second.read_text()
+    data = json.loads(text)
+    segments = [g for s in data["subtasks"] for g in s["segments"]]
+    assert segments and all(g["status"] == "ok" for g in segments)
+    for segment in segments:
+        trajectory = Trajectory.from_dict(segment["trajectory"])
+        assert trajectory.duration > 0 and trajectory.q.shape[1] == 36
+        # every sample is one line of the file
+        assert text.count("\n") > len(trajectory.times)
