@@ -64,8 +64,7 @@ def sample_goals(
     seed_joints: IntArray,
     joint_goal: Mapping[int, float] | None = None,
     separation: float = 1e-3,
-    shrink: float = 0.7,
-    min_scale: float = 0.25,
+    near: float = 0.3,
 ) -> GoalSampling:
     """Project seeds onto the goal stack until ``samples`` distinct valid goals are found.
 
@@ -83,10 +82,11 @@ def sample_goals(
         seed_joints: q indices of the joints the noise moves (the projector's joints).
         joint_goal: q index → angle [rad] set in every seed (a joint-space goal).
         separation: goals closer than this (largest coordinate difference) are duplicates.
-        shrink: after each goal found in collision the noise is multiplied by this (the
-            start is collision-free, so nearer seeds collide less: the CTB carry found its 4
-            goals in 17 seeds instead of 39); a valid goal resets it.
-        min_scale: the noise is never shrunk below ``min_scale × sigma``.
+        near: every other seed's noise is ``near × sigma``. Where the goals nearest the
+            start collide, the wide seeds find the free ones; where wide seeds land in
+            collision (arms folded against the torso), the near ones do. Measured on the
+            CTB carry over five seeds: 14–27 seeds for 4 goals, against 10–40 (and once
+            none in 40) with every seed wide or with the noise shrinking after collisions.
     """
     began = time.perf_counter()
     start = space.start
@@ -99,7 +99,6 @@ def sample_goals(
     last_reason = None
     iterations = 0
     tried = 0
-    collided = 0  # goals in collision since the last valid one: seeds move closer to the start
     while tried < attempts and len(goals) < samples:
         seed = start.copy()
         if joint_goal:
@@ -111,7 +110,7 @@ def sample_goals(
                 # collide, say): restart from seeds anywhere within the joint limits.
                 seed[seed_joints] = rng.uniform(lower, upper)
             else:
-                scale = max(shrink**collided, min_scale)
+                scale = 1.0 if tried % 2 else near
                 noise = rng.normal(0.0, sigma * scale, len(seed_joints))
                 seed[seed_joints] = np.clip(seed[seed_joints] + noise, lower, upper)
         tried += 1
@@ -130,13 +129,11 @@ def sample_goals(
         if problem is not None:
             failures[problem] += 1
             last_reason = problem
-            collided += problem == "collision"
             continue
         if any(np.max(np.abs(x - space.to_x(g))) < separation for g in goals):
             failures["duplicate"] += 1
             continue
         goals.append(q)
-        collided = 0
     return GoalSampling(
         tuple(goals),
         tried,

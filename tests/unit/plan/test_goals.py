@@ -112,3 +112,33 @@ def test_joint_goal_is_kept(planar3: Robot) -> None:
     for q in sampling.goals:
         assert q[planar3.q_index("joint1")] == 0.7
         assert projector.satisfies(q, [goal])
+
+
+def test_every_other_seed_is_drawn_near_the_start(planar3: Robot) -> None:
+    """Seeds alternate between σ and ``near`` × σ about the start (the first is the start)."""
+    from r2op.plan.projection import ProjectionResult
+
+    space, _, seed_joints = _setup(planar3)
+    seeds: list[np.ndarray] = []
+
+    def record(q: np.ndarray, rng: np.random.Generator) -> ProjectionResult:
+        seeds.append(q.copy())
+        return ProjectionResult(q, False, 1, 0, 0, 1.0, "no")
+
+    sampling = sample_goals(
+        space,
+        record,
+        lambda q: None,
+        np.random.default_rng(1),
+        samples=1,
+        attempts=400,
+        sigma=0.2,
+        seed_joints=seed_joints,
+        near=0.25,
+    )
+    assert sampling.attempts == 400 and not sampling.goals
+    offsets = np.array(seeds)[:, seed_joints] - space.start[seed_joints]
+    assert np.all(offsets[0] == 0)
+    wide, near = offsets[1:200:2], offsets[2:200:2]  # the first half: Gaussian seeds
+    assert np.std(wide) == pytest.approx(0.2, rel=0.15)
+    assert np.std(near) == pytest.approx(0.05, rel=0.15)
