@@ -103,6 +103,9 @@ class OperationPlan:
         return next((s for s in self.subtasks if s.outcome == "failed"), None)
 
 
+DEFAULT_ATTEMPTS = 3  # plans of one motion when `planner.attempts` is not given
+
+
 def acm_of(
     robot: Robot, subtask: CompiledSubtask, step: int | None = None
 ) -> AllowedCollisionMatrix:
@@ -297,13 +300,22 @@ class SubtaskPlanner:
     def _attempts(
         subtask: CompiledSubtask, problem: PlanningProblem, options: PlannerOptions
     ) -> PlanResult:
-        """Plan, and plan again with other seeds up to the subtask's ``planner.attempts``."""
-        attempts = max(1, int(subtask.planner.get("attempts", 1)))
-        result = plan(problem, options)
-        for attempt in range(1, attempts):
-            if result.status == "ok" or result.status == "start_invalid":
-                break
-            result = plan(problem, replace(options, seed=options.seed + 1000 * attempt))
+        """Plan up to ``planner.attempts`` times (default :data:`DEFAULT_ATTEMPTS`), each
+        with another seed and an equal share of the time limit.
+
+        A search stuck in a narrow passage, or with an unlucky goal set, is better restarted
+        with new goals than continued: on seed 19 of the CTB grab-side-strap one 10 s search
+        found no path where a second seed found one in 2.4 s.
+        """
+        attempts = max(1, int(subtask.planner.get("attempts", DEFAULT_ATTEMPTS)))
+        share = replace(options, time_limit=options.time_limit / attempts)
+        result = plan(problem, share)
+        attempt = 1
+        while attempt < attempts and result.status not in ("ok", "start_invalid"):
+            result = plan(problem, replace(share, seed=options.seed + 1000 * attempt))
+            attempt += 1
+        if result.status != "ok" and attempt > 1:
+            result = replace(result, message=f"{result.message} (attempt {attempt} of {attempts})")
         return result
 
     def _plan_action(

@@ -689,16 +689,20 @@ def _finish(
     search_waypoints = len(points)
     fixed_head = points[:1] if detail.get("start_projected") is not None else []
     body = points[len(fixed_head) :]
-    if options.shortcut_attempts > 0 and len(body) > 2:
-        body, _ = shortcut(
-            body,
-            project,
-            valid,
-            scales,
-            step=options.delta / options.resolution,
-            max_attempts=options.shortcut_attempts,
+    # Shortcuts are checked at the search's coarse step; where the densification finds a
+    # collision inside one, they are made again at its resolution (then, failing that, the
+    # search's own path is densified).
+    steps = (options.delta / options.resolution, 1.0) if options.shortcut_attempts > 0 else ()
+    dense = None
+    for step in steps if len(body) > 2 else ():
+        shortened, _ = shortcut(
+            body, project, valid, scales, step=step, max_attempts=options.shortcut_attempts
         )
-    dense = densify([*fixed_head, *body], project, valid, scales)
+        dense = densify([*fixed_head, *shortened], project, valid, scales)
+        if dense.success:
+            break
+    if dense is None or not dense.success:
+        dense = densify(points, project, valid, scales)
     stats = {**stats, "search_waypoints": search_waypoints}
     stats["seconds_smoothing"] = time.perf_counter() - smoothing_began
     if not dense.success:

@@ -644,12 +644,18 @@ class AcmChange(Model):
 class PlannerOptions(Model):
     """Planner settings; in a subtask, only the given ones override `defaults.planner`."""
 
-    time_limit: Seconds | None = Field(default=None, description="Planning time limit in seconds.")
+    time_limit: Seconds | None = Field(
+        default=None,
+        description="Planning time budget in seconds of one motion (of each waypoint), "
+        "shared equally by its attempts.",
+    )
     seed: Annotated[StrictInt, Field(ge=0)] | None = Field(
         default=None, description="Seed of the planner's random numbers, for reproducible plans."
     )
     attempts: Annotated[StrictInt, Field(ge=1)] | None = Field(
-        default=None, description="How many times to try before giving up."
+        default=None,
+        description="How many times to plan, each with another seed and an equal share of "
+        "the time budget, before giving up (3 when not given).",
     )
 
     def over(self, base: PlannerOptions) -> PlannerOptions:

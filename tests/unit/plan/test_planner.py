@@ -144,6 +144,31 @@ def test_plans_around_a_box(planar3: Robot) -> None:
     assert stats.duration == pytest.approx(result.trajectory.duration)  # type: ignore[union-attr]
 
 
+def test_a_shortcut_through_the_box_is_made_again_at_the_fine_step(
+    planar3: Robot, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Shortcuts are checked at the search's coarse step: when the fine densification finds
+    one in collision, shortcutting is done again at the fine step and the plan succeeds."""
+    import r2op.plan.planner as planner_module
+
+    real = planner_module.shortcut
+    steps: list[float] = []
+
+    def coarse_misses_the_box(path, project, valid, scales, *, step, max_attempts):  # type: ignore[no-untyped-def]
+        steps.append(step)
+        if step > 1.0:  # a coarse check that misses the box: start to goal in one segment
+            return [path[0], path[-1]], 1
+        return real(path, project, valid, scales, step=step, max_attempts=max_attempts)
+
+    monkeypatch.setattr(planner_module, "shortcut", coarse_misses_the_box)
+    problem = _planar_problem(planar3, heading=False)
+    result = plan(problem, PlannerOptions(seed=1))
+    _check_trajectory(problem, result)
+    assert steps == [2.5, 1.0]
+    straight = np.linspace(problem.start, result.waypoints[-1], 50)
+    assert not all(_free(q) for q in straight)
+
+
 def test_start_in_collision_and_unreachable_goals_are_data(planar3: Robot) -> None:
     problem = _planar_problem(planar3, heading=False)
     blocked = replace(problem, start=planar3.configuration({"joint1": 0.1}))
