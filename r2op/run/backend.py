@@ -37,6 +37,12 @@ The simulator (:class:`SimulatedR2`) is kinematic. Per control tick of ``dt = 1 
 
 Drift and deflection are re-based whenever the set of held handrails changes (the measured
 base is continuous), so the state after one execution is the start of the next.
+
+The simulation is causal and open loop (the command does not depend on the measured state),
+so :meth:`SimulatedR2.execute` computes a whole execution at once: the lags as linear filters
+over all ticks, forward kinematics and the centre of mass in one loop over the ticks, the base
+composition, drift and roll/pitch vectorised; then the checks run in tick order and the motion
+is cut at the first fault, as if the ticks had been stepped one by one.
 """
 
 from __future__ import annotations
@@ -49,6 +55,8 @@ from typing import Any, Literal, Protocol, runtime_checkable
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
+from scipy.signal import lfilter
+from scipy.spatial.transform import Rotation
 
 from r2op.errors import NameNotFoundError, R2opError
 from r2op.robot.kinematics import Kinematics
@@ -422,30 +430,78 @@ def roll_pitch(rotation: FloatArray, level: FloatArray) -> tuple[float, float]:
 
     The swing of the world vertical, ``ẑ → R Rₗᵀ ẑ``, as a rotation vector; yaw is ignored.
     """
-    up = (rotation @ level.T) @ _UP
-    axis = np.cross(_UP, up)
-    sine = float(np.linalg.norm(axis))
-    angle = math.atan2(sine, float(np.dot(_UP, up)))
-    if sine < 1e-15:
-        return 0.0, 0.0
-    swing = axis * (angle / sine)
-    return float(swing[0]), float(swing[1])
+    roll, pitch = roll_pitches(np.asarray(rotation)[None], level)[0]
+    return float(roll), float(pitch)
 
 
-def _rotation_about(point: FloatArray, rotvec: FloatArray) -> pin.SE3:
-    rotation = pin.exp3(rotvec)
-    return pin.SE3(rotation, point - rotation @ point)
+def roll_pitches(rotations: FloatArray, level: FloatArray) -> FloatArray:
+    """:func:`roll_pitch` of many rotations: shape (m, 3, 3) → (m, 2) [rad]."""
+    up = (rotations @ level.T)[:, :, 2]
+    sine = np.hypot(up[:, 0], up[:, 1])  # |ẑ × up|, with ẑ × up = (−up_y, up_x, 0)
+    angle = np.arctan2(sine, up[:, 2])
+    level_enough = sine >= 1e-15
+    scale = np.divide(angle, sine, out=np.zeros_like(sine), where=level_enough)
+    swing = np.stack([-up[:, 1] * scale, up[:, 0] * scale], axis=1)
+    return np.where(level_enough[:, None], swing, 0.0)
 
 
-def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:
-    norm = float(np.linalg.norm(vector))
-    return vector if norm <= limit else vector * (limit / norm)
+def _tilts(roll_pitch: FloatArray) -> FloatArray:
+    """The larger of |roll| and |pitch| [rad], shape (m, 2) → (m,)."""
+    return np.asarray(np.abs(roll_pitch).max(axis=1), dtype=np.float64)
+
+
+def _lag(targets: FloatArray, start: FloatArray, gain: float) -> FloatArray:
+    """The first-order lag ``x_k = x_(k−1) + gain (target_k − x_(k−1))`` from ``x_0 = start``
+    over the rows of ``targets`` (m, n): rows x_1 … x_m."""
+    if targets.shape[0] == 0:
+        return np.empty_like(targets)
+    zi = ((1.0 - gain) * start)[None, :]
+    out, _ = lfilter([gain], [1.0, gain - 1.0], targets, axis=0, zi=zi)
+    return np.asarray(out, dtype=np.float64)
+
+
+def _apply(rotations: FloatArray, vectors: FloatArray) -> FloatArray:
+    """``R_k v_k`` for rotations (m, 3, 3) and vectors (m, 3) or one vector (3,): (m, 3)."""
+    if vectors.ndim == 1:
+        return np.asarray(rotations @ vectors)
+    return np.asarray((rotations @ vectors[:, :, None])[:, :, 0])
+
+
+def _clip_norms(vectors: FloatArray, limit: float) -> FloatArray:
+    """Rows of ``vectors`` (m, 3) scaled down to a norm of at most ``limit``."""
+    norm = np.linalg.norm(vectors, axis=1)
+    scale = np.divide(limit, norm, out=np.ones_like(norm), where=norm > limit)
+    return np.asarray(vectors * scale[:, None])
 
 
 def _pose_error(a: pin.SE3, b: pin.SE3) -> tuple[float, float]:
     distance = float(np.linalg.norm(a.translation - b.translation))
     angle = float(np.linalg.norm(pin.log3(a.rotation.T @ b.rotation)))
     return distance, angle
+
+
+@dataclass(frozen=True, eq=False)
+class _Motion:
+    """Ticks 1 … m of one execution, simulated at once (row k − 1 holds tick k).
+
+    Attributes:
+        joints: joint angles [rad], (m, nq − 7).
+        q: measured configurations, (m, nq).
+        nominals: the nominal base per tick with nothing held (else empty).
+        theta: ARGOS drift state θ [rad], (m, 3).
+        delta: leg deflection state δ [m], (m, 3).
+        roll_pitch: gimbal frame roll and pitch from level [rad], (m, 2).
+        held: at the check ticks k, placements of the non-stance held links relative to the
+            base, by k.
+    """
+
+    joints: FloatArray
+    q: FloatArray
+    nominals: list[pin.SE3]
+    theta: FloatArray
+    delta: FloatArray
+    roll_pitch: FloatArray
+    held: dict[int, list[pin.SE3]]
 
 
 class SimulatedR2:
@@ -498,7 +554,6 @@ class SimulatedR2:
         self._level = self._base_nominal.rotation @ gimbal_b.rotation
         self._q = q0
         self._roll_pitch = (0.0, 0.0)
-        self._previous_tilt = 0.0
 
     # ----------------------------------------------------------------------------- queries
 
@@ -554,37 +609,217 @@ class SimulatedR2:
         self._noise_delta = float(self._rng.normal(0.0, opts.leg_noise))
         self._event("execute", f"executing {trajectory.duration:.3f} s trajectory", subtask)
         dt = 1.0 / opts.rate
-        alpha = 1.0 - math.exp(-dt / opts.time_constant)
-        beta = 1.0 - math.exp(-dt / opts.argos_time_constant)
         steps = math.ceil((trajectory.duration + opts.settle_time) / dt - 1e-9)
         check_every = max(1, round(opts.collision_period / dt))
         t0 = self._time
-        times, measured, commanded = [t0], [start_q], [trajectory.sample(0.0)]
-        fault: Fault | None = None
-        for k in range(1, steps + 1):
-            command = trajectory.sample(k * dt)
-            self._step(command, alpha, beta)
-            time = t0 + k * dt
-            q = self._q.copy()
-            times.append(time)
-            measured.append(q)
-            commanded.append(command)
-            fault = self._check(q, time, subtask, collision_check if k % check_every == 0 else None)
-            if fault is None and monitor is not None:
-                fault = monitor(ExecutionSample(time, q, command, self._roll_pitch, subtask))
-            if fault is not None:
-                break
-        self._time = times[-1]
+        ticks = np.arange(steps + 1) * dt
+        times = np.asarray(t0 + ticks, dtype=np.float64)
+        commanded = trajectory.samples(ticks)
+        motion = self._simulate(commanded[1:], check_every, collision_check is not None)
+        end, fault = self._first_fault(
+            motion, times, commanded, subtask, check_every, monitor, collision_check
+        )
+        if end > 0:
+            self._commit(motion, end - 1)
+        self._time = float(times[end])
         if fault is not None and fault.kind == "safety":
             self._fault = fault
-        return self._finish(subtask, times, measured, commanded, fault)
+        measured = np.concatenate([start_q[None], motion.q[:end]])
+        return self._finish(subtask, times[: end + 1], measured, commanded[: end + 1], fault)
+
+    def _simulate(self, commands: FloatArray, check_every: int, hold_check: bool) -> _Motion:
+        """Ticks 1 … m following ``commands`` (m, nq) from the current state (unchanged).
+
+        ``hold_check``: keep the placements of the non-stance held links at every
+        ``check_every``-th tick for the hold check.
+        """
+        opts = self.options
+        m = commands.shape[0]
+        dt = 1.0 / opts.rate
+        alpha = 1.0 - math.exp(-dt / opts.time_constant)
+        beta = 1.0 - math.exp(-dt / opts.argos_time_constant)
+        joints = _lag(commands[:, BASE_NQ:], self._qj, alpha)
+        com_b, gimbal_b, anchor_b, held = self._base_kinematics_of(joints, check_every, hold_check)
+        nominals: list[pin.SE3] = []
+        if self._anchor is None:
+            nominals = self._follow_base(commands, alpha)
+            rot_n = np.array([n.rotation for n in nominals]).reshape(m, 3, 3)
+            pos_n = np.array([n.translation for n in nominals]).reshape(m, 3)
+        else:
+            assert anchor_b is not None
+            anchor = self._anchor[1]
+            rot_n = anchor.rotation @ np.swapaxes(anchor_b[:, :3, :3], 1, 2)
+            pos_n = anchor.translation - _apply(rot_n, anchor_b[:, :3, 3])
+        gimbal_b_point = _apply(gimbal_b[:, :3, :3], self._gimbal_point) + gimbal_b[:, :3, 3]
+        gimbal_point = _apply(rot_n, gimbal_b_point) + pos_n
+        com = _apply(rot_n, com_b) + pos_n
+        if opts.argos and self._mass > 0.0:
+            d = com - gimbal_point
+            gain = self._mass * opts.gravity / opts.argos_stiffness
+            torque = np.stack([-d[:, 1], d[:, 0], np.zeros(m)], axis=1)
+            target = _clip_norms(gain * torque + self._noise_theta, opts.argos_max_drift)
+            theta = _lag(target, self._theta, beta)
+        else:
+            theta = np.repeat(self._theta[None], m, axis=0)
+        pivot = gimbal_point if self._anchor is None else self._anchor[1].translation[None]
+        if len(self._holds) == 1 and opts.leg_compliance > 0.0:
+            lever = com - pivot
+            sag = opts.leg_compliance * np.hypot(lever[:, 0], lever[:, 1]) + self._noise_delta
+            target = np.zeros((m, 3))
+            target[:, 2] = -np.clip(sag, 0.0, opts.leg_deflection_max)
+            delta = _lag(target, self._delta, beta)
+        else:
+            delta = np.repeat(self._delta[None], m, axis=0)
+        rot_d = Rotation.from_rotvec(self._drift_gain * (theta - self._theta_bias)).as_matrix()
+        shift = pivot - _apply(rot_d, pivot) + (delta - self._delta_bias)
+        rotation = rot_d @ rot_n
+        q = np.empty((m, self.robot.nq))
+        q[:, :3] = _apply(rot_d, pos_n) + shift
+        q[:, 3:BASE_NQ] = Rotation.from_matrix(rotation).as_quat(canonical=True)
+        q[:, BASE_NQ:] = joints
+        if opts.argos:
+            tilt = roll_pitches(rotation @ gimbal_b[:, :3, :3], self._level)
+        else:
+            tilt = np.repeat(np.array([self._roll_pitch]), m, axis=0)
+        return _Motion(joints, q, nominals, theta, delta, tilt, held)
+
+    def _base_kinematics_of(
+        self, joints: FloatArray, check_every: int, hold_check: bool
+    ) -> tuple[FloatArray, FloatArray, FloatArray | None, dict[int, list[pin.SE3]]]:
+        """Per tick, with the base at the origin: the centre of mass (m, 3), the gimbal
+        frame (m, 4, 4), the stance link (m, 4, 4; ``None`` with nothing held), and at every
+        ``check_every``-th tick k the non-stance held links (``hold_check``), by k."""
+        model, data = self._kin.model, self._kin.data
+        m = joints.shape[0]
+        q = np.zeros(self.robot.nq)
+        q[BASE_NQ - 1] = 1.0
+        com = np.zeros((m, 3))
+        gimbal = np.empty((m, 4, 4))
+        anchor = None if self._anchor is None else np.empty((m, 4, 4))
+        anchor_id = 0 if self._anchor is None else self._anchor[0]
+        others = [self.robot.frame_id(link) for link in list(self._holds)[1:]]
+        held: dict[int, list[pin.SE3]] = {}
+        with_mass, gimbal_id = self._mass > 0.0, self._gimbal_id
+        for i in range(m):
+            q[BASE_NQ:] = joints[i]
+            if with_mass:
+                com[i] = pin.centerOfMass(model, data, q)
+            else:
+                pin.forwardKinematics(model, data, q)
+            gimbal[i] = pin.updateFramePlacement(model, data, gimbal_id).homogeneous
+            if anchor is not None:
+                anchor[i] = pin.updateFramePlacement(model, data, anchor_id).homogeneous
+            if hold_check and others and (i + 1) % check_every == 0:
+                held[i + 1] = [pin.updateFramePlacement(model, data, f) for f in others]
+        return com, gimbal, anchor, held
+
+    def _follow_base(self, commands: FloatArray, alpha: float) -> list[pin.SE3]:
+        """With nothing held: the nominal base through the lag towards the commanded base
+        placements, one per tick (the lag on SE(3), ``T ← T exp(α log(T⁻¹ T_cmd))``)."""
+        nominal, out = self._base_nominal, []
+        for command in commands:
+            target = self.robot.base_of(command)
+            nominal = nominal * pin.exp6(pin.log6(nominal.actInv(target)) * alpha)
+            out.append(nominal)
+        return out
+
+    def _first_fault(
+        self,
+        motion: _Motion,
+        times: FloatArray,
+        commanded: FloatArray,
+        subtask: str,
+        check_every: int,
+        monitor: Monitor | None,
+        collision_check: CollisionCheck | None,
+    ) -> tuple[int, Fault | None]:
+        """The tick the motion stops at and why (the last tick and ``None`` without a fault).
+
+        In tick order, as a controller checks: the safety band every tick (a tilt outside the
+        band that is growing; motions back towards level are allowed), then the held grippers
+        and ``collision_check`` every ``check_every``-th tick, then ``monitor``.
+        """
+        opts = self.options
+        steps = motion.q.shape[0]
+        tilt = _tilts(motion.roll_pitch)
+        previous = np.concatenate([[max(abs(a) for a in self._roll_pitch)], tilt[:-1]])
+        unsafe = np.flatnonzero((tilt > opts.safety_band) & (tilt > previous))
+        end = int(unsafe[0]) + 1 if opts.argos and unsafe.size else steps + 1
+        if monitor is not None:
+            ticks: Iterable[int] = range(1, end)
+        else:
+            ticks = range(check_every, end, check_every) if collision_check is not None else ()
+        for k in ticks:
+            time, q = float(times[k]), motion.q[k - 1].copy()
+            if collision_check is not None and k % check_every == 0:
+                fault = self._hold_fault(q, motion.held.get(k, []), time, subtask)
+                if fault is None:
+                    collision = collision_check(q)
+                    if collision is not None:
+                        fault = Fault("collision", collision, time, subtask, q=q)
+                if fault is not None:
+                    return k, fault
+            if monitor is not None:
+                rp = motion.roll_pitch[k - 1]
+                sample = ExecutionSample(
+                    time, q, commanded[k].copy(), (float(rp[0]), float(rp[1])), subtask
+                )
+                fault = monitor(sample)
+                if fault is not None:
+                    return k, fault
+        if end > steps:
+            return steps, None
+        roll, pitch = (float(x) for x in motion.roll_pitch[end - 1])
+        axis, value = ("roll", roll) if abs(roll) >= abs(pitch) else ("pitch", pitch)
+        return end, Fault(
+            "safety",
+            f"ARGOS gimbal {axis} {math.degrees(value):.2f}° of {opts.gimbal_frame} "
+            f"left the ±{math.degrees(opts.safety_band):.2f}° band",
+            float(times[end]),
+            subtask,
+            value=value,
+            limit=opts.safety_band,
+            q=motion.q[end - 1].copy(),
+        )
+
+    def _hold_fault(
+        self, q: FloatArray, placements: list[pin.SE3], time: float, subtask: str
+    ) -> Fault | None:
+        """A ``hold`` fault when a held gripper other than the stance moved off its handrail
+        (``placements``: those grippers relative to the base at ``q``)."""
+        opts = self.options
+        base = self.robot.base_of(q)
+        for hold, placement in zip(list(self._holds.values())[1:], placements, strict=True):
+            distance, angle = _pose_error(base * placement, pin.SE3(hold.pose))
+            if distance > opts.hold_position_tolerance or angle > opts.hold_angle_tolerance:
+                return Fault(
+                    "hold",
+                    f"{hold.link} moved {distance * 1000:.1f} mm / "
+                    f"{math.degrees(angle):.2f}° off handrail {hold.object}",
+                    time,
+                    subtask,
+                    value=distance,
+                    limit=opts.hold_position_tolerance,
+                    q=q,
+                )
+        return None
+
+    def _commit(self, motion: _Motion, i: int) -> None:
+        """Make row ``i`` of ``motion`` the current state."""
+        self._qj = motion.joints[i].copy()
+        self._theta = motion.theta[i].copy()
+        self._delta = motion.delta[i].copy()
+        self._q = motion.q[i].copy()
+        self._roll_pitch = (float(motion.roll_pitch[i, 0]), float(motion.roll_pitch[i, 1]))
+        if motion.nominals:
+            self._base_nominal = motion.nominals[i]
 
     def _finish(
         self,
         subtask: str,
-        times: list[float],
-        measured: list[FloatArray],
-        commanded: list[FloatArray],
+        times: npt.ArrayLike,
+        measured: npt.ArrayLike,
+        commanded: npt.ArrayLike,
         fault: Fault | None,
     ) -> ExecutionResult:
         if fault is not None:
@@ -678,90 +913,6 @@ class SimulatedR2:
             com = np.zeros(3)
         pin.updateFramePlacements(model, data)
         return com
-
-    def _nominal_base(self) -> pin.SE3:
-        """Base placement before drift (after :meth:`_base_kinematics`)."""
-        if self._anchor is None:
-            return self._base_nominal
-        frame_id, pose = self._anchor
-        return pose * self._kin.data.oMf[frame_id].inverse()
-
-    def _step(self, command: FloatArray, alpha: float, beta: float) -> None:
-        """Advance one tick towards ``command``: joints, base, drift, deflection."""
-        opts = self.options
-        self._qj += alpha * (command[BASE_NQ:] - self._qj)
-        if self._anchor is None:
-            target = self.robot.base_of(command)
-            step = pin.log6(self._base_nominal.actInv(target)) * alpha
-            self._base_nominal = self._base_nominal * pin.exp6(step)
-        com_b = self._base_kinematics(self._qj)
-        nominal = self._nominal_base()
-        gimbal_b = self._kin.data.oMf[self._gimbal_id]
-        gimbal_point = nominal.act(gimbal_b.act(self._gimbal_point))
-        com = nominal.act(com_b)
-        if opts.argos and self._mass > 0.0:
-            d = com - gimbal_point
-            gain = self._mass * opts.gravity / opts.argos_stiffness
-            target = gain * np.array([-d[1], d[0], 0.0]) + self._noise_theta
-            target = _clip_norm(target, opts.argos_max_drift)
-            self._theta += beta * (target - self._theta)
-        pivot = gimbal_point if self._anchor is None else self._anchor[1].translation
-        if len(self._holds) == 1 and opts.leg_compliance > 0.0:
-            lever = com - pivot
-            sag = opts.leg_compliance * math.hypot(lever[0], lever[1]) + self._noise_delta
-            sag = min(max(sag, 0.0), opts.leg_deflection_max)
-            self._delta += beta * (np.array([0.0, 0.0, -sag]) - self._delta)
-        drift = _rotation_about(pivot, self._drift_gain * (self._theta - self._theta_bias))
-        deflection = pin.SE3(np.eye(3), self._delta - self._delta_bias)
-        base = deflection * drift * nominal
-        self._q = np.concatenate([pin.SE3ToXYZQUAT(base), self._qj])
-        if opts.argos:
-            self._previous_tilt = max(abs(self._roll_pitch[0]), abs(self._roll_pitch[1]))
-            self._roll_pitch = roll_pitch(base.rotation @ gimbal_b.rotation, self._level)
-
-    def _check(
-        self, q: FloatArray, time: float, subtask: str, collision_check: CollisionCheck | None
-    ) -> Fault | None:
-        """Safety band every tick (a tilt outside the band that is growing; motions back
-        towards level are allowed); collisions and held grippers when ``collision_check`` is
-        due (the hold check runs on the same schedule)."""
-        opts = self.options
-        roll, pitch = self._roll_pitch
-        tilt = max(abs(roll), abs(pitch))
-        if opts.argos and tilt > opts.safety_band and tilt > self._previous_tilt:
-            axis, value = ("roll", roll) if abs(roll) >= abs(pitch) else ("pitch", pitch)
-            return Fault(
-                "safety",
-                f"ARGOS gimbal {axis} {math.degrees(value):.2f}° of {opts.gimbal_frame} "
-                f"left the ±{math.degrees(opts.safety_band):.2f}° band",
-                time,
-                subtask,
-                value=value,
-                limit=opts.safety_band,
-                q=q,
-            )
-        if collision_check is None:
-            return None
-        if len(self._holds) > 1:
-            base = self.robot.base_of(q)
-            for hold in list(self._holds.values())[1:]:
-                pose = base * self._kin.data.oMf[self.robot.frame_id(hold.link)]
-                distance, angle = _pose_error(pose, pin.SE3(hold.pose))
-                if distance > opts.hold_position_tolerance or angle > opts.hold_angle_tolerance:
-                    return Fault(
-                        "hold",
-                        f"{hold.link} moved {distance * 1000:.1f} mm / "
-                        f"{math.degrees(angle):.2f}° off handrail {hold.object}",
-                        time,
-                        subtask,
-                        value=distance,
-                        limit=opts.hold_position_tolerance,
-                        q=q,
-                    )
-        collision = collision_check(q)
-        if collision is not None:
-            return Fault("collision", collision, time, subtask, q=q)
-        return None
 
     # ------------------------------------------------------------------------ the grippers
 

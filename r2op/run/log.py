@@ -57,6 +57,7 @@ from mcap.records import Attachment as McapAttachment
 from mcap.records import Channel, Chunk, Footer, Message, Metadata, Schema
 from mcap.stream_reader import StreamReader, breakup_chunk
 from mcap.writer import CompressionType, Writer
+from scipy.spatial.transform import Rotation
 
 import r2op
 from r2op.run import schemas
@@ -100,50 +101,21 @@ def timestamp(time: float) -> dict[str, int]:
     return {"sec": sec, "nsec": nsec}
 
 
+def _quaternions(rotations: FloatArray) -> FloatArray:
+    """Unit quaternions ``(x, y, z, w)``, w ≥ 0, of rotation matrices (..., 3, 3) → (..., 4)."""
+    m = np.asarray(rotations, dtype=np.float64)
+    flat = Rotation.from_matrix(m.reshape(-1, 3, 3)).as_quat(canonical=True)
+    return np.asarray(flat.reshape(*m.shape[:-2], 4), dtype=np.float64)
+
+
 def _quaternion(rotation: FloatArray) -> dict[str, float]:
-    """Unit quaternion of a rotation matrix (Shepperd's method), w ≥ 0."""
-    m = rotation
-    trace = m[0, 0] + m[1, 1] + m[2, 2]
-    if trace > 0.0:
-        s = 2.0 * math.sqrt(1.0 + trace)
-        w, x, y, z = (
-            0.25 * s,
-            (m[2, 1] - m[1, 2]) / s,
-            (m[0, 2] - m[2, 0]) / s,
-            (m[1, 0] - m[0, 1]) / s,
-        )
-    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        w, x, y, z = (
-            (m[2, 1] - m[1, 2]) / s,
-            0.25 * s,
-            (m[0, 1] + m[1, 0]) / s,
-            (m[0, 2] + m[2, 0]) / s,
-        )
-    elif m[1, 1] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        w, x, y, z = (
-            (m[0, 2] - m[2, 0]) / s,
-            (m[0, 1] + m[1, 0]) / s,
-            0.25 * s,
-            (m[1, 2] + m[2, 1]) / s,
-        )
-    else:
-        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        w, x, y, z = (
-            (m[1, 0] - m[0, 1]) / s,
-            (m[0, 2] + m[2, 0]) / s,
-            (m[1, 2] + m[2, 1]) / s,
-            0.25 * s,
-        )
-    norm = math.sqrt(w * w + x * x + y * y + z * z)
-    sign = 1.0 if w >= 0.0 else -1.0
-    k = sign / norm
+    """Unit quaternion of a rotation matrix, w ≥ 0, rounded to :data:`DIGITS`."""
+    x, y, z, w = _quaternions(rotation).tolist()
     return {
-        "x": round(k * x, DIGITS),
-        "y": round(k * y, DIGITS),
-        "z": round(k * z, DIGITS),
-        "w": round(k * w, DIGITS),
+        "x": round(x, DIGITS),
+        "y": round(y, DIGITS),
+        "z": round(z, DIGITS),
+        "w": round(w, DIGITS),
     }
 
 
@@ -374,11 +346,31 @@ class FrameTree:
                 moving.append((frame_id, int(parent)))
         self._static, self._moving = static, moving
         self._neutral = pin.neutral(robot.model)
+        self.moving: tuple[tuple[str, str], ...] = tuple(
+            (WORLD if parent is None else frames[parent].name, frames[child].name)
+            for child, parent in moving
+        )
+        """``(parent, child)`` of every link in :meth:`transforms`, in their order."""
+        needed = sorted({f for pair in moving for f in pair if f is not None})
+        self._needed = needed
+        slot = {f: k for k, f in enumerate(needed)}
+        self._children = np.array([slot[child] for child, _ in moving], dtype=np.intp)
+        self._parents = np.array(
+            [-1 if parent is None else slot[parent] for _, parent in moving], dtype=np.intp
+        )
 
     def static_transforms(self) -> list[Transform]:
         """Links fixed to their parent link (independent of the configuration)."""
         self._kin.update(self._neutral)
-        return [self._relative(child, parent) for child, parent in self._static]
+        data, frames = self._kin.data, self._kin.model.frames
+        return [
+            Transform(
+                frames[parent].name,
+                frames[child].name,
+                np.asarray(data.oMf[parent].actInv(data.oMf[child]).homogeneous),
+            )
+            for child, parent in self._static
+        ]
 
     def transforms(
         self,
@@ -386,18 +378,32 @@ class FrameTree:
         objects: Mapping[str, tuple[str, FloatArray]] | None = None,
     ) -> list[Transform]:
         """Moving links at configuration ``q`` and every ``object → (parent frame, pose)``."""
-        self._kin.update(q)
-        out = [self._relative(child, parent) for child, parent in self._moving]
+        poses = self.link_poses(np.asarray(q)[None])[0]
+        out = [Transform(p, c, pose) for (p, c), pose in zip(self.moving, poses, strict=True)]
         for name, (parent_frame, pose) in (objects or {}).items():
             out.append(Transform(parent_frame, name, np.asarray(pose)))
         return out
 
-    def _relative(self, child: int, parent: int | None) -> Transform:
-        data, frames = self._kin.data, self._kin.model.frames
-        if parent is None:
-            return Transform(WORLD, frames[child].name, np.asarray(data.oMf[child].homogeneous))
-        relative = data.oMf[parent].actInv(data.oMf[child])
-        return Transform(frames[parent].name, frames[child].name, relative.homogeneous)
+    def link_poses(self, qs: FloatArray) -> FloatArray:
+        """Pose of each moving link in its parent (:attr:`moving`) at each configuration:
+        shape (n, nq) → (n, links, 4, 4)."""
+        kin, needed = self._kin, self._needed
+        placements = np.empty((len(qs), len(needed), 4, 4))
+        for i, q in enumerate(qs):
+            kin.update(q)
+            world = kin.data.oMf
+            for k, frame_id in enumerate(needed):
+                placements[i, k] = world[frame_id].homogeneous
+        child = placements[:, self._children]
+        rooted = self._parents < 0
+        parent = placements[:, np.where(rooted, 0, self._parents)]
+        rotation_t = np.swapaxes(parent[..., :3, :3], -1, -2)
+        out = np.empty_like(child)
+        out[..., :3, :3] = rotation_t @ child[..., :3, :3]
+        out[..., :3, 3] = (rotation_t @ (child[..., :3, 3] - parent[..., :3, 3])[..., None])[..., 0]
+        out[..., 3, :] = (0.0, 0.0, 0.0, 1.0)
+        out[:, rooted] = child[:, rooted]
+        return out
 
 
 def state_objects(state: MeasuredState) -> dict[str, tuple[str, FloatArray]]:
@@ -451,8 +457,76 @@ _COMPRESSION = {
 }
 
 
-def _json(message: Mapping[str, Any]) -> bytes:
+def _json(message: Mapping[str, Any] | Sequence[Any]) -> bytes:
     return json.dumps(message, separators=(",", ":"), allow_nan=False).encode()
+
+
+_STAMP = "\x00"
+"""Stands for a message's timestamp in the templates (JSON text never holds a raw NUL)."""
+
+
+def _name(text: str) -> str:
+    """A JSON string for a printf-style template (``%`` doubled)."""
+    return json.dumps(text).replace("%", "%%")
+
+
+def _transforms_template(
+    links: Sequence[tuple[str, str]], objects: Mapping[str, tuple[str, FloatArray]]
+) -> str:
+    """The ``/tf`` message text with :data:`_STAMP` for its timestamp and a placeholder for
+    each link's translation and rotation (x, y, z, then x, y, z, w); objects written in full.
+
+    Link values are printed with :data:`DIGITS` decimals (``%.9f``): the correctly rounded
+    decimal that ``round(value, DIGITS)`` stands for, so the JSON numbers are those of
+    :meth:`Transform.message`, at a third of the cost (trailing zeros are kept).
+    """
+    number = f"%.{DIGITS}f"
+    parts = [
+        f'{{"timestamp":{_STAMP},"parent_frame_id":{_name(parent)},'
+        f'"child_frame_id":{_name(child)},"translation":{{"x":{number},"y":{number},'
+        f'"z":{number}}},"rotation":{{"x":{number},"y":{number},"z":{number},"w":{number}}}}}'
+        for parent, child in links
+    ]
+    for name, (parent, pose) in objects.items():
+        message = Transform(parent, name, np.asarray(pose)).message(0.0)
+        message["timestamp"] = _STAMP
+        parts.append(_json(message).decode().replace(json.dumps(_STAMP), _STAMP).replace("%", "%%"))
+    return '{"transforms":[' + ",".join(parts) + "]}"
+
+
+def _number_texts(values: FloatArray) -> list[list[str]]:
+    """JSON numbers of a 2-D array of finite floats, as ``json.dumps`` writes them (``repr``),
+    row by row. Each run of equal values down a column is formatted once: trajectories and
+    joint states repeat most values (joints that do not move, zero velocities), and ``repr``
+    is the cost."""
+    rows, columns = values.shape
+    if values.size == 0:
+        return [[] for _ in range(rows)]
+    flat = np.ascontiguousarray(values.T, dtype=np.float64).reshape(-1)
+    bits = flat.view(np.int64)  # bitwise: 0.0 and -0.0 are written differently
+    head = np.empty(flat.shape, dtype=bool)
+    head[0] = True
+    np.not_equal(bits[1:], bits[:-1], out=head[1:])
+    head[::rows] = True  # each column starts a run
+    texts = np.array(list(map(repr, flat[head].tolist())), dtype=object)
+    cells: list[list[str]] = texts[np.cumsum(head) - 1].reshape(columns, rows).T.tolist()
+    return cells
+
+
+def _array_json(values: FloatArray) -> str:
+    """A 1-D or 2-D array of finite floats as JSON text, byte for byte as ``json.dumps`` of
+    ``values.tolist()`` with compact separators."""
+    if values.ndim == 1:
+        return "[" + ",".join(row[0] for row in _number_texts(values[:, None])) + "]"
+    return "[" + ",".join("[" + ",".join(row) + "]" for row in _number_texts(values)) + "]"
+
+
+def _joint_states_template(names: Sequence[str], velocities: bool) -> str:
+    """The ``/joint_states`` message text with ``%d`` for sec and nsec, then ``%s`` for each
+    joint's position (and velocity), JSON numbers from :func:`_number_texts`."""
+    field = ',"velocity":%s' if velocities else ""
+    joints = ",".join(f'{{"name":{_name(n)},"position":%s{field}}}' for n in names)
+    return '{"timestamp":{"sec":%d,"nsec":%d},"joints":[' + joints + "]}"
 
 
 class RunLogWriter:
@@ -567,14 +641,16 @@ class RunLogWriter:
 
     def write(self, topic: str, time: float, message: Mapping[str, Any]) -> None:
         """Write ``message`` (a JSON-able dict) on ``topic`` at simulation time [s]."""
+        self._write_json(topic, time, _json(message))
+
+    def _write_json(self, topic: str, time: float, data: bytes) -> None:
+        """Write the JSON text ``data`` on ``topic`` at simulation time [s]."""
         if self._closed:
             raise ValueError(f"run log {self.path} is closed")
         log_time = to_ns(time)
         self._last_time = max(self._last_time, time)
         self._sequence += 1
-        self._writer.add_message(
-            self._channels[topic], log_time, _json(message), log_time, self._sequence
-        )
+        self._writer.add_message(self._channels[topic], log_time, data, log_time, self._sequence)
 
     def add_attachment(
         self, name: str, data: bytes | str, media_type: str, time: float = 0.0
@@ -647,10 +723,49 @@ class RunLogWriter:
     ) -> None:
         """``/tf`` (moving links and objects) and ``/joint_states`` of configuration ``q``;
         the first call for ``tree`` also writes its ``/tf_static``."""
+        self.write_states(
+            [time],
+            tree,
+            np.asarray(q)[None],
+            joint_names,
+            objects,
+            None if velocities is None else np.asarray(velocities)[None],
+        )
+
+    def write_states(
+        self,
+        times: Sequence[float] | FloatArray,
+        tree: FrameTree,
+        qs: FloatArray,
+        joint_names: Sequence[str],
+        objects: Mapping[str, tuple[str, FloatArray]] | None = None,
+        velocities: FloatArray | None = None,
+    ) -> None:
+        """:meth:`write_state` of configurations ``qs`` (n, nq) at ``times`` [s] (n,), with
+        joint ``velocities`` [rad/s] (n, nq − 7) if given, computed and encoded as a batch:
+        the messages are those of n :meth:`write_state` calls (objects do not move)."""
+        stamps = [float(t) for t in times]
+        if not stamps:
+            return
         if not any(t is tree for t in self._static_written):
-            self.write_static_transforms(time, tree)
-        self.write_transforms(time, tree.transforms(q, objects))
-        self.write_joint_states(time, joint_names, q[7:], velocities)
+            self.write_static_transforms(stamps[0], tree)
+        poses = tree.link_poses(qs)
+        values = np.concatenate([poses[..., :3, 3], _quaternions(poses[..., :3, :3])], axis=-1)
+        joints = np.asarray(qs)[:, 7:]
+        if velocities is not None:
+            joints = np.stack([joints, np.asarray(velocities)], axis=-1)
+        if not (np.isfinite(values).all() and np.isfinite(joints).all()):
+            raise ValueError("Out of range float values are not JSON compliant")
+        tf = _transforms_template(tree.moving, objects or {})
+        states = _joint_states_template(joint_names, velocities is not None)
+        rows = values.reshape(len(stamps), -1).tolist()
+        joint_rows = _number_texts(joints.reshape(len(stamps), -1))
+        for time, row, joint_row in zip(stamps, rows, joint_rows, strict=True):
+            sec, nsec = divmod(to_ns(time), 1_000_000_000)
+            stamp = f'{{"sec":{sec},"nsec":{nsec}}}'
+            text = tf.replace(_STAMP, stamp) % tuple(row)
+            self._write_json("/tf", time, text.encode())
+            self._write_json("/joint_states", time, (states % (sec, nsec, *joint_row)).encode())
 
     def write_execution(
         self,
@@ -666,15 +781,18 @@ class RunLogWriter:
         if len(times) == 0:
             return
         keep = [0]
-        for k in range(1, len(times)):
-            if times[k] - times[keep[-1]] >= 1.0 / rate - 1e-9 or k == len(times) - 1:
+        clock = times.tolist()
+        for k in range(1, len(clock)):
+            if clock[k] - clock[keep[-1]] >= 1.0 / rate - 1e-9 or k == len(clock) - 1:
                 keep.append(k)
+        kept = np.array(keep)
+        previous = np.concatenate([kept[:1], kept[:-1]])
+        span = times[kept] - times[previous]
+        moved = q[kept, 7:] - q[previous, 7:]
+        safe = np.where(span > 0, span, 1.0)[:, None]
+        velocity = np.where(span[:, None] > 0, moved / safe, 0.0)
         objects = state_objects(result.state)
-        for n, k in enumerate(keep):
-            previous = keep[n - 1] if n > 0 else k
-            span = times[k] - times[previous]
-            velocity = (q[k, 7:] - q[previous, 7:]) / span if span > 0 else np.zeros(q.shape[1] - 7)
-            self.write_state(float(times[k]), tree, q[k], joint_names, objects, velocity)
+        self.write_states(times[kept], tree, q[kept], joint_names, objects, velocity)
         if result.fault is not None:
             self.write_fault(result.fault)
 
@@ -740,12 +858,15 @@ class RunLogWriter:
             self.flush()
 
     def write_plan(self, time: float, subtask: str, trajectory: Trajectory) -> None:
-        """The planned trajectory of ``subtask``."""
-        self.write(
-            "/r2op/plan",
-            time,
-            {"timestamp": timestamp(time), "subtask": subtask, **trajectory.to_dict()},
+        """The planned trajectory of ``subtask``: its :meth:`Trajectory.to_dict` fields
+        (the numbers written by :func:`_array_json`)."""
+        v = "null" if trajectory.v is None else _array_json(trajectory.v)
+        text = (
+            f'{{"timestamp":{_json(timestamp(time)).decode()},"subtask":{json.dumps(subtask)},'
+            f'"times":{_array_json(trajectory.times)},"q":{_array_json(trajectory.q)},'
+            f'"v":{v},"joint_names":{_json(list(trajectory.joint_names)).decode()}}}'
         )
+        self._write_json("/r2op/plan", time, text.encode())
 
     def write_constraints(
         self, time: float, subtask: str, errors: Iterable[ConstraintError] | Mapping[str, float]

@@ -9,11 +9,17 @@ from r2op.run.runner import RunResult
 
 
 def run_table(result: RunResult) -> Table:
-    """Per subtask: status, planning time, robot time, worst measured path-stack violation."""
-    speed = result.robot_seconds / result.wall_seconds if result.wall_seconds > 0 else 0.0
+    """Per subtask: status, planning time, robot time, worst measured path-stack violation.
+
+    The title gives the wall time of planning and of execution (with its checks and logging)
+    and how much faster than real time execution ran.
+    """
+    execution = result.execution_seconds
+    speed = result.robot_seconds / execution if execution > 0 else 0.0
+    factor = f"{speed:.0f}" if speed >= 10 else f"{speed:.1f}"
     table = Table(
-        title=f"run: {result.status} — {result.robot_seconds:.1f} s of robot time in "
-        f"{result.wall_seconds:.1f} s ({speed:.1f}× real time)",
+        title=f"run: {result.status} — {result.robot_seconds:.1f} s of robot time: planning "
+        f"{result.planning_seconds:.1f} s, execution {execution:.1f} s ({factor}× real time)",
         title_justify="left",
     )
     for column in (

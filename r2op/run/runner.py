@@ -25,7 +25,7 @@ from r2op.compile.compiler import CompiledOperation, CompiledSubtask
 from r2op.compile.output import to_json
 from r2op.compile.stacks import resolve_effector
 from r2op.errors import R2opError
-from r2op.plan.constraints import violations
+from r2op.plan.constraints import BoundConstraint, bind
 from r2op.plan.operation import SubtaskPlanner, acm_of
 from r2op.plan.planner import PlannerOptions
 from r2op.plan.resolve import resolve_stack
@@ -39,7 +39,7 @@ from r2op.run.backend import (
     SimObject,
     SimulatedR2,
     SimulationOptions,
-    roll_pitch,
+    roll_pitches,
 )
 from r2op.run.log import (
     ConstraintError,
@@ -94,6 +94,8 @@ class SubtaskRecord:
         status: ``ok``, ``planning_failed``, ``fault`` or ``skipped``.
         plan_seconds: wall time planning it [s].
         executed_seconds: robot time executing it [s].
+        execution_wall_seconds: wall time from the end of its planning to its end [s]:
+            execution, checks, actions and logging.
         worst_position: worst path-stack position violation on the measured samples [m].
         worst_orientation: the same for orientation [rad].
         message: why it failed.
@@ -108,6 +110,7 @@ class SubtaskRecord:
     worst_position: float = 0.0
     worst_orientation: float = 0.0
     message: str | None = None
+    execution_wall_seconds: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -130,6 +133,16 @@ class RunResult:
     wall_seconds: float
     robot_seconds: float
     message: str | None = None
+
+    @property
+    def planning_seconds(self) -> float:
+        """Wall time spent planning [s]."""
+        return sum(r.plan_seconds for r in self.records)
+
+    @property
+    def execution_seconds(self) -> float:
+        """Wall time spent executing, checking, acting and logging [s] (no planning)."""
+        return sum(r.execution_wall_seconds for r in self.records)
 
     @property
     def last_completed(self) -> SubtaskRecord | None:
@@ -416,6 +429,7 @@ class Runner:
                 )
             return record, state
         self._report(subtask, "executing")
+        executing = time.perf_counter()
         worst = [0.0, 0.0]
         executed = 0.0
         world = self.planner.collision_world(subtask, state)
@@ -445,15 +459,17 @@ class Runner:
                 )
             self._check_path(subtask.name, path_subtask, state, result, writer, worst)
             if result.fault is not None:
-                return self._faulted(
-                    subtask, plan.seconds, executed, worst, result.fault, writer
+                record = self._faulted(subtask, plan.seconds, executed, worst, result.fault, writer)
+                return replace(
+                    record, execution_wall_seconds=time.perf_counter() - executing
                 ), state
         self._report(subtask, "acting")
         fault = self._act(subtask, state, backend)
         if fault is not None:
             if writer is not None:
                 writer.write_fault(fault)
-            return self._faulted(subtask, plan.seconds, executed, worst, fault, writer), state
+            record = self._faulted(subtask, plan.seconds, executed, worst, fault, writer)
+            return replace(record, execution_wall_seconds=time.perf_counter() - executing), state
         state = self._measured(backend, state)  # what is held now, as the robot reports it
         if writer is not None:
             for event in backend.events():
@@ -474,6 +490,7 @@ class Runner:
             executed,
             worst[0],
             worst[1],
+            execution_wall_seconds=time.perf_counter() - executing,
         ), state
 
     def _faulted(
@@ -540,38 +557,47 @@ class Runner:
         writer: RunLogWriter | None,
         worst: list[float],
     ) -> None:
-        """Path-stack violations and the gimbal's tilt on the measured samples (log rate).
+        """Path-stack violations on every measured sample (the worst kept in ``worst``);
+        logged with the gimbal's tilt at the log rate.
 
         Constraint errors are distances outside the volume [m] and beyond the tolerance
         [rad] (0 = satisfied); ``argos tilt`` is the torso's roll/pitch from level [rad]
         against the gimbal's safety band.
         """
+        n = len(result.times)
+        if n == 0:
+            return
         kin = self.planner.kin
         kin.update(state.q)
-        constraints: tuple[Any, ...] = ()
+        bound: list[BoundConstraint] = []
         if subtask is not None:
             globals_, relatives = resolve_stack(subtask.path_stack, state, kin, self.planner.folder)
-            constraints = (*globals_, *relatives)
-        if len(result.times) == 0:
-            return
+            bound = [bind(kin.robot, c) for c in (*globals_, *relatives)]
         simulation = self.options.simulation
-        step = max(1, round(self.options.simulation.rate / self.options.log_rate))
-        indices = sorted({*range(0, len(result.times), step), len(result.times) - 1})
-        for i in indices:
-            kin.update(result.q[i])
-            tilt = roll_pitch(kin.pose(simulation.gimbal_frame)[:3, :3], self._level)
-            errors = [
-                ConstraintError("argos tilt", math.hypot(*tilt), simulation.safety_band, "rad")
-            ]
-            for c in constraints:
-                position, orientation = violations(kin, c)
-                worst[0], worst[1] = max(worst[0], position), max(worst[1], orientation)
-                if c.position is not None:
-                    errors.append(ConstraintError(f"{c.name} position", position, 0.0, "m"))
-                if c.orientation is not None:
-                    errors.append(ConstraintError(f"{c.name} orientation", orientation, 0.0, "rad"))
-            if writer is not None:
-                writer.write_constraints(float(result.times[i]), label, errors)
+        gimbal = self.robot.frame_id(simulation.gimbal_frame)
+        ids = [gimbal, *(f for c in bound for f in (c.frame_id, c.base_id) if f is not None)]
+        placements = kin.placements(result.q, ids)
+        violations = [c.violations_many(placements, n) for c in bound]
+        for position, orientation in violations:
+            worst[0] = max(worst[0], float(position.max()))
+            worst[1] = max(worst[1], float(orientation.max()))
+        if writer is None:
+            return
+        step = max(1, round(simulation.rate / self.options.log_rate))
+        indices = sorted({*range(0, n, step), n - 1})
+        rotations = placements[gimbal][0][indices]
+        tilts = np.hypot(*roll_pitches(rotations, self._level).T).tolist()
+        band = simulation.safety_band
+        for i, tilt in zip(indices, tilts, strict=True):
+            errors = [ConstraintError("argos tilt", tilt, band, "rad")]
+            for c, (position, orientation) in zip(bound, violations, strict=True):
+                if c.constraint.position is not None:
+                    error = float(position[i])
+                    errors.append(ConstraintError(f"{c.name} position", error, 0.0, "m"))
+                if c.constraint.orientation is not None:
+                    error = float(orientation[i])
+                    errors.append(ConstraintError(f"{c.name} orientation", error, 0.0, "rad"))
+            writer.write_constraints(float(result.times[i]), label, errors)
 
     def _pace(self, duration: float, began: float) -> None:
         if self.options.realtime:

@@ -18,6 +18,7 @@ import numpy.typing as npt
 from r2op.errors import R2opError
 
 FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.intp]
 BASE_NQ = 7
 BASE_NV = 6
 
@@ -36,18 +37,24 @@ def _frozen(array: npt.ArrayLike, name: str, ndim: int) -> FloatArray:
     return out
 
 
-def slerp(q0: FloatArray, q1: FloatArray, alpha: float) -> FloatArray:
-    """Spherical linear interpolation of unit quaternions ``(x, y, z, w)``, shortest arc."""
-    dot = float(np.dot(q0, q1))
-    if dot < 0.0:
-        q1, dot = -q1, -dot
-    if dot > 0.9995:
-        out = q0 + alpha * (q1 - q0)
-        return np.asarray(out / np.linalg.norm(out), dtype=np.float64)
-    theta = np.arccos(dot)
-    s0 = np.sin((1.0 - alpha) * theta) / np.sin(theta)
-    s1 = np.sin(alpha * theta) / np.sin(theta)
-    return np.asarray(s0 * q0 + s1 * q1, dtype=np.float64)
+def slerp(q0: npt.ArrayLike, q1: npt.ArrayLike, alpha: npt.ArrayLike) -> FloatArray:
+    """Spherical linear interpolation of unit quaternions ``(x, y, z, w)``, shortest arc.
+
+    Vectorised: ``q0`` and ``q1`` have shape (..., 4) and ``alpha`` broadcasts against (...);
+    nearly parallel pairs (``|q0 · q1| > 0.9995``) are interpolated linearly and normalised.
+    """
+    a, b = np.asarray(q0, dtype=np.float64), np.asarray(q1, dtype=np.float64)
+    u = np.asarray(alpha, dtype=np.float64)[..., None]
+    dot = np.sum(a * b, axis=-1, keepdims=True)
+    b = np.where(dot < 0.0, -b, b)
+    dot = np.abs(dot)
+    near = dot > 0.9995
+    linear = a + u * (b - a)
+    linear = linear / np.linalg.norm(linear, axis=-1, keepdims=True)
+    theta = np.arccos(np.where(near, 0.5, dot))  # 0.5: any angle away from 0 where unused
+    sine = np.sin(theta)
+    arc = (np.sin((1.0 - u) * theta) / sine) * a + (np.sin(u * theta) / sine) * b
+    return np.asarray(np.where(near, linear, arc), dtype=np.float64)
 
 
 @dataclass(frozen=True, eq=False)
@@ -61,7 +68,8 @@ class Trajectory:
         joint_names: optional names of the joints (nq - 7 of them), for export.
 
     The arrays are copied and made read-only. Between samples, :meth:`sample` interpolates
-    joints linearly, the base position linearly and the base orientation by slerp.
+    joints linearly, the base position linearly and the base orientation by slerp;
+    :meth:`samples` does the same for many times at once.
     """
 
     times: FloatArray
@@ -124,28 +132,33 @@ class Trajectory:
     def __len__(self) -> int:
         return int(self.times.shape[0])
 
-    def segment(self, t: float) -> tuple[int, float]:
-        """Index ``k`` and fraction ``alpha`` in [0, 1] with t between samples k and k + 1.
-
-        Times outside [0, duration] are clamped.
-        """
+    def segments(self, times: npt.ArrayLike) -> tuple[IntArray, FloatArray]:
+        """Indices ``k`` and fractions ``alpha`` in [0, 1] with each time between samples k
+        and k + 1 (times [s] outside [0, duration] are clamped); arrays of the shape of
+        ``times``."""
+        t = np.asarray(times, dtype=np.float64)
         n = len(self)
-        if n == 1 or t <= 0.0:
-            return 0, 0.0
-        if t >= self.duration:
-            return n - 2, 1.0
-        k = int(np.searchsorted(self.times, t, side="right")) - 1
+        if n == 1:
+            return np.zeros(t.shape, dtype=np.intp), np.zeros(t.shape)
+        k = np.clip(np.searchsorted(self.times, t, side="right") - 1, 0, n - 2)
         t0, t1 = self.times[k], self.times[k + 1]
-        return k, float((t - t0) / (t1 - t0))
+        alpha = (t - t0) / (t1 - t0)
+        alpha = np.where(t <= 0.0, 0.0, np.where(t >= self.duration, 1.0, alpha))
+        return k, np.asarray(alpha, dtype=np.float64)
 
     def sample(self, t: float) -> FloatArray:
         """Configuration at time ``t`` [s] (clamped to [0, duration])."""
+        return np.asarray(self.samples(np.array([t]))[0], dtype=np.float64)
+
+    def samples(self, times: npt.ArrayLike) -> FloatArray:
+        """Configurations at ``times`` [s], shape (m,) → (m, nq), as :meth:`sample` at each."""
+        t = np.asarray(times, dtype=np.float64).reshape(-1)
         if len(self) == 1:
-            return np.array(self.q[0])
-        k, alpha = self.segment(t)
+            return np.repeat(self.q[:1], t.shape[0], axis=0)
+        k, alpha = self.segments(t)
         q0, q1 = self.q[k], self.q[k + 1]
-        out = q0 + alpha * (q1 - q0)
-        out[3:BASE_NQ] = slerp(q0[3:BASE_NQ], q1[3:BASE_NQ], alpha)
+        out = q0 + alpha[:, None] * (q1 - q0)
+        out[:, 3:BASE_NQ] = slerp(q0[:, 3:BASE_NQ], q1[:, 3:BASE_NQ], alpha)
         return np.asarray(out, dtype=np.float64)
 
     def joint_rates(self) -> FloatArray:

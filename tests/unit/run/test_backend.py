@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pinocchio as pin
@@ -336,3 +337,115 @@ def test_options_are_validated() -> None:
         SimulationOptions(rate=0.0)
     with pytest.raises(ValueError, match="capture_position"):
         SimulationOptions(capture_position=-1.0)
+
+
+# ----------------------------------------------------------------- the batch simulation
+
+
+def test_lag_step_response_is_exact(r2c6: Robot, upright: np.ndarray) -> None:
+    """A step of the command (within the start tolerance): e_k = e_0 (1 − α)^k every tick."""
+    options = SimulationOptions(argos=False, time_constant=0.03, settle_time=0.0)
+    joint = r2c6.q_index("r2/right_arm/joint1")
+    step = moved(r2c6, upright, r2__right_arm__joint1=0.015)
+    result = SimulatedR2(r2c6, upright, options=options).execute(Trajectory.hold(step, 0.2))
+    assert result.ok and len(result.times) == 101
+    alpha = 1 - math.exp(-(1 / 500) / 0.03)
+    k = np.arange(101)
+    expected = step[joint] - 0.015 * (1 - alpha) ** k
+    np.testing.assert_allclose(result.q[:, joint], expected, rtol=0, atol=1e-15)
+    others = np.delete(np.arange(7, r2c6.nq), joint - 7)
+    np.testing.assert_array_equal(
+        result.q[:, others], np.broadcast_to(upright[others], (101, 29 - 1))
+    )
+    np.testing.assert_array_equal(result.q[:, :7], np.broadcast_to(upright[:7], (101, 7)))
+
+
+def _tilts(robot: Robot, q: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """The gimbal frame's tilt from level [rad] of each measured configuration, by FK."""
+    level = frame_pose(robot, q, "r2/waist_center")[:3, :3]
+    return np.array(
+        [
+            max(map(abs, roll_pitch(frame_pose(robot, r, "r2/waist_center")[:3, :3], level)))
+            for r in rows
+        ]
+    )
+
+
+def test_safety_fault_at_the_first_growing_tick_outside_the_band(
+    r2c6: Robot, upright: np.ndarray
+) -> None:
+    options = SimulationOptions(seed=2, argos_stiffness=50.0, safety_band=0.004)
+    sim = standing_sim(r2c6, upright, options, LEFT_FOOT)
+    free = standing_sim(r2c6, upright, replace(options, safety_band=1.0), LEFT_FOOT)
+    trajectory = line(upright, moved(r2c6, upright, **ARMS), 1.0)
+    result, unbounded = sim.execute(trajectory), free.execute(trajectory)
+    assert unbounded.ok
+    tilt = _tilts(r2c6, upright, unbounded.q)
+    outside = (tilt[1:] > options.safety_band) & (tilt[1:] > tilt[:-1])
+    first = int(np.argmax(outside)) + 1
+    assert outside.any() and 1 < first < len(tilt) - 1
+    fault = result.fault
+    assert fault is not None and fault.kind == "safety"
+    assert len(result.times) == first + 1
+    assert fault.time == pytest.approx(result.times[0] + first / 500, abs=1e-12)
+    np.testing.assert_allclose(result.q, unbounded.q[: first + 1], atol=1e-12)  # the same motion
+    assert abs(fault.value or 0.0) == pytest.approx(tilt[first], abs=1e-9)
+    np.testing.assert_array_equal(sim.state().q, result.q[-1])
+    assert sim.state().time == result.times[-1] and sim.state().fault is fault
+
+
+def test_a_fault_truncates_the_motion_and_the_state_continues_from_there(
+    r2c6: Robot, upright: np.ndarray
+) -> None:
+    """Everything simulated past the fault is dropped: the robot stops at the faulting tick,
+    drift and deflection included, and the next execution starts there."""
+    options = SimulationOptions(seed=5)
+    faulted = standing_sim(r2c6, upright, options, LEFT_FOOT)
+    smooth = standing_sim(r2c6, upright, options, LEFT_FOOT)
+    target = moved(r2c6, upright, **ARMS)
+    calls: list[np.ndarray] = []
+
+    def check(q: np.ndarray) -> str | None:
+        calls.append(q)
+        return "palm with rack" if len(calls) == 7 else None
+
+    cut = faulted.execute(line(upright, target, 1.0), collision_check=check)
+    whole = smooth.execute(line(upright, target, 1.0), collision_check=lambda q: None)
+    assert cut.fault is not None and cut.fault.kind == "collision" and len(calls) == 7
+    tick = 7 * 10  # the 7th check, every collision_period = 10 ticks
+    assert len(cut.times) == tick + 1
+    assert cut.fault.time == pytest.approx(cut.times[0] + tick / 500)
+    np.testing.assert_array_equal(cut.q, whole.q[: tick + 1])
+    np.testing.assert_array_equal(cut.q_commanded, whole.q_commanded[: tick + 1])
+    np.testing.assert_array_equal(calls[-1], cut.q[-1])
+    for checked, k in zip(calls, range(10, tick + 1, 10), strict=True):
+        np.testing.assert_array_equal(checked, whole.q[k])
+    state = faulted.state()
+    np.testing.assert_array_equal(state.q, cut.q[-1])
+    assert 0.0 < -state.deflection[2] < -whole.state.deflection[2]  # the sag stopped growing
+    again = faulted.execute(line(state.q, state.q, 0.1))
+    assert again.ok
+    np.testing.assert_array_equal(again.q[0], cut.q[-1])
+    assert again.times[0] == cut.times[-1]
+
+
+def test_monitor_and_checks_run_in_tick_order(r2c6: Robot, upright: np.ndarray) -> None:
+    """At a check tick the collision check runs before the monitor; nothing runs after a
+    fault."""
+    sim = SimulatedR2(r2c6, upright, options=QUIET)
+    order: list[tuple[str, float]] = []
+
+    def check(q: np.ndarray) -> str | None:
+        order.append(("collision", len(order)))
+        return None
+
+    def monitor(sample: ExecutionSample) -> Fault | None:
+        order.append(("monitor", sample.time))
+        return Fault("monitor", "stop", sample.time) if len(order) >= 25 else None
+
+    target = moved(r2c6, upright, r2__left_arm__joint0=0.3)
+    result = sim.execute(line(upright, target, 1.0), monitor=monitor, collision_check=check)
+    kinds = [kind for kind, _ in order]
+    assert kinds[:11] == ["monitor"] * 9 + ["collision", "monitor"]
+    assert len(order) == 25 and kinds.count("collision") == 2
+    assert result.fault is not None and len(result.times) == 24  # ticks 0 … 23

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import io
 import json
+import math
 from pathlib import Path
+from typing import Any
 
 import jsonschema
 import numpy as np
@@ -14,18 +16,22 @@ from rich.console import Console
 from run_helpers import COMPILED, OPERATION_YAML, write_small_run
 
 import r2op
+from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import Robot
 from r2op.run import schemas
 from r2op.run.log import (
     TOPICS,
+    FrameTree,
     RunLogWriter,
     SceneEntity,
     Shape,
+    Transform,
     iter_messages,
     read_log,
     render_summary,
     timestamp,
 )
+from r2op.run.trajectory import Trajectory
 
 
 @pytest.fixture(scope="module")
@@ -209,3 +215,83 @@ def test_schema_names_match_topics() -> None:
     assert set(TOPICS.values()) <= set(schemas.BY_NAME)
     for name in schemas.BY_NAME:
         jsonschema.Draft202012Validator.check_schema(json.loads(schemas.schema_text(name)))
+
+
+# ------------------------------------------------------------- batch encoding of states
+
+
+def _messages(path: Path, topic: str) -> list[dict[str, Any]]:
+    return [m.data for m in iter_messages(path, [topic])]
+
+
+def test_batched_states_hold_the_pinocchio_poses_and_joint_states(
+    tmp_path: Path, r2c6: Robot, upright: np.ndarray
+) -> None:
+    """write_states: each /tf transform is the link's pose in its parent by pinocchio (to
+    the 1e-9 kept), objects as given, /joint_states as given; one message pair per state."""
+    rng = np.random.default_rng(4)
+    qs = np.stack([upright] * 4)
+    qs[:, 7:] += rng.normal(0.0, 0.3, (4, r2c6.nq - 7))
+    qs[1, 7] = -0.0  # a negative zero is written as such
+    velocities = rng.normal(0.0, 1.0, (4, r2c6.nq - 7))
+    velocities[2] = 0.0
+    box = np.eye(4)
+    box[:3, 3] = (0.1, -0.2, 0.3)
+    tree = FrameTree(r2c6)
+    path = tmp_path / "states.mcap"
+    with RunLogWriter(path) as log:
+        log.write_states(
+            [0.5, 0.52, 0.54, 0.56],
+            tree,
+            qs,
+            r2c6.joint_names,
+            {"bo%x": ("world", box)},
+            velocities,
+        )
+    tf, joints = _messages(path, "/tf"), _messages(path, "/joint_states")
+    assert len(tf) == len(joints) == 4 and len(_messages(path, "/tf_static")) == 1
+    kin = Kinematics(r2c6)
+    for message, q, time in zip(tf, qs, [0.5, 0.52, 0.54, 0.56], strict=True):
+        kin.update(q)
+        transforms = message["transforms"]
+        assert len(transforms) == len(tree.moving) + 1
+        for transform, (parent, child) in zip(transforms[:-1], tree.moving, strict=True):
+            assert (transform["parent_frame_id"], transform["child_frame_id"]) == (parent, child)
+            assert transform["timestamp"] == timestamp(time)
+            pose = kin.pose(child, None if parent == "world" else parent)
+            expected = Transform(parent, child, pose).message(time)
+            for key in ("translation", "rotation"):
+                for axis, value in transform[key].items():
+                    assert value == pytest.approx(expected[key][axis], abs=1.5e-9)
+        assert transforms[-1] == Transform("world", "bo%x", box).message(time)
+    for message, q, rates in zip(joints, qs, velocities, strict=True):
+        assert [j["name"] for j in message["joints"]] == list(r2c6.joint_names)
+        assert [j["position"] for j in message["joints"]] == q[7:].tolist()
+        assert [j["velocity"] for j in message["joints"]] == rates.tolist()
+    assert math.copysign(1.0, joints[1]["joints"][0]["position"]) == -1.0
+
+
+def test_plan_text_is_that_of_json_dumps(tmp_path: Path) -> None:
+    """/r2op/plan numbers are written as json.dumps writes them (runs of equal values are
+    formatted once), byte for byte."""
+    q = np.zeros((4, 9))
+    q[:, 6] = 1.0
+    q[:, 7] = [0.1, 0.1, -0.0, 1e-300]
+    q[:, 8] = [5e20, 1.0 / 3.0, 1.0 / 3.0, 2.0]
+    v = np.zeros((4, 8))
+    v[1:, 7] = -0.0
+    trajectory = Trajectory(np.array([0.0, 0.5, 1.0, 2.5]), q, v, ("a", "b"))
+    for plan, name in (
+        (trajectory, "reach"),
+        (Trajectory.hold(q[0]), "hold"),
+        (Trajectory(trajectory.times, q), "nö v"),
+    ):
+        path = tmp_path / f"{name}.mcap"
+        with RunLogWriter(path) as log:
+            log.write_plan(1.25, name, plan)
+        with path.open("rb") as stream:
+            data = next(
+                m for _, c, m in make_reader(stream).iter_messages() if c.topic == "/r2op/plan"
+            ).data
+        expected = {"timestamp": timestamp(1.25), "subtask": name, **plan.to_dict()}
+        assert data == json.dumps(expected, separators=(",", ":")).encode()

@@ -16,6 +16,7 @@ import pytest
 from r2op.compile.compiler import CompiledOperation, compile_file
 from r2op.robot.model import Robot
 from r2op.run.log import iter_messages, last_checkpoint, read_log
+from r2op.run.render import run_table
 from r2op.run.runner import ResumeError, Runner, RunOptions, RunResult
 from r2op.spec.load import LoadResult
 
@@ -210,3 +211,45 @@ def test_resume_refuses_files_it_cannot_continue(
     other = dataclasses.replace(compiled, name="another-operation")
     with pytest.raises(ResumeError, match="another-operation"):
         Runner(other, load, robot, log=tmp_path / "b.mcap").run(resume=faulted_run[0])
+
+
+def test_the_summary_reports_planning_and_execution_wall_time(
+    faulted_run: tuple[Path, RunResult],
+) -> None:
+    _, result = faulted_run
+    ran = [r for r in result.records if r.status != "skipped"]
+    assert result.planning_seconds == sum(r.plan_seconds for r in ran) > 0.0
+    assert all(r.execution_wall_seconds > 0.0 for r in ran if r.status == "ok")
+    assert 0.0 < result.execution_seconds < result.wall_seconds - result.planning_seconds
+    title = str(run_table(result).title)
+    factor = result.robot_seconds / result.execution_seconds
+    assert title.startswith(f"run: fault — {result.robot_seconds:.1f} s of robot time: planning ")
+    assert f"execution {result.execution_seconds:.1f} s (" in title
+    assert title.endswith(
+        f"{factor:.0f}× real time)" if factor >= 10 else f"{factor:.1f}× real time)"
+    )
+
+
+def test_every_measured_sample_counts_for_the_worst_violation(
+    operation: tuple[CompiledOperation, LoadResult], robot: Robot
+) -> None:
+    """A slip of the fixed foot between two logged samples (50 Hz) is still reported."""
+    from r2op.run.backend import ExecutionResult, MeasuredState
+
+    compiled, load = operation
+    runner = Runner(compiled, load, robot)
+    state = runner.planner.initial_state(load)
+    runner.planner.kin.update(state.q)
+    runner._level = runner.planner.kin.pose(runner.options.simulation.gimbal_frame)[:3, :3]
+    q = np.repeat(state.q[None], 21, axis=0)
+    q[3, robot.q_index("r2/left_leg/joint0")] += 0.05  # rate 500 Hz, logged every 10th
+    times = np.arange(21) / 500.0
+    measured = MeasuredState(0.0, state.q, (), {}, (), {}, (0.0, 0.0), np.zeros(3), np.zeros(3))
+    result = ExecutionResult("reach-1", "ok", times, q, q, None, measured)
+    worst = [0.0, 0.0]
+    runner._check_path("reach-1", compiled.subtasks[0], state, result, None, worst)
+    assert worst[0] > 1e-3 and worst[1] > 1e-3  # [m], [rad]
+    still = dataclasses.replace(result, q=np.repeat(state.q[None], 21, axis=0))
+    worst = [0.0, 0.0]
+    runner._check_path("reach-1", compiled.subtasks[0], state, still, None, worst)
+    assert worst == [0.0, 0.0]

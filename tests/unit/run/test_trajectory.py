@@ -122,3 +122,27 @@ def test_slerp_stays_unit_and_on_the_short_arc(a: list[float], b: list[float], u
     total = angle(q0, q1)
     assert angle(q0, out) == pytest.approx(u * total, abs=1e-6)
     assert angle(out, q1) == pytest.approx((1 - u) * total, abs=1e-6)
+
+
+def test_samples_are_sample_at_each_time(trajectory: Trajectory) -> None:
+    """The vectorised sampling: clamped ends, knots, linear joints, slerp and near-parallel
+    (normalised linear) quaternions."""
+    times = np.array([-1.0, 0.0, 0.25, 1.0, 1.0 + 1e-9, 2.0, 2.999, 3.0, 4.0])
+    many = trajectory.samples(times)
+    assert many.shape == (len(times), 9)
+    for t, row in zip(times, many, strict=True):
+        np.testing.assert_allclose(row, trajectory.sample(float(t)), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(many[0], trajectory.q[0])
+    np.testing.assert_allclose(many[-1], trajectory.q[-1])
+    np.testing.assert_allclose(many[2, 7:], [0.25, 0.5])
+    rotation = pin.XYZQUATToSE3(many[2, :7]).rotation
+    np.testing.assert_allclose(pin.log3(rotation), [0.0, 0.0, np.pi / 8], atol=1e-12)
+    nearly = Trajectory(
+        np.array([0.0, 1.0]), np.array([_q(0.0, (0, 0, 0), [0.0]), _q(0.01, (0, 0, 0), [1.0])])
+    )
+    half = nearly.samples(np.array([0.5]))[0]
+    assert abs(np.linalg.norm(half[3:7]) - 1.0) < 1e-12
+    np.testing.assert_allclose(pin.log3(pin.XYZQUATToSE3(half[:7]).rotation)[2], 0.005, atol=1e-6)
+    np.testing.assert_array_equal(
+        Trajectory.hold(trajectory.q[1]).samples(times[:3]), trajectory.q[[1, 1, 1]]
+    )
