@@ -509,9 +509,12 @@ class SimulatedR2:
 
     Args:
         robot: the robot model.
-        q: initial configuration (the robot hangs level in ARGOS, nothing held).
+        q: initial configuration (nothing held).
         objects: the world's objects (handrails, bags).
         options: simulation options.
+        level: world rotation (3 × 3) of the gimbal frame when ARGOS holds it level; by
+            default its rotation at ``q`` (the robot hangs level). A simulator resumed from
+            a drifted state passes the level of the run's start.
     """
 
     def __init__(
@@ -520,6 +523,8 @@ class SimulatedR2:
         q: npt.ArrayLike,
         objects: Iterable[SimObject] = (),
         options: SimulationOptions | None = None,
+        *,
+        level: npt.ArrayLike | None = None,
     ) -> None:
         self.robot = robot
         self.options = options or SimulationOptions()
@@ -551,9 +556,15 @@ class SimulatedR2:
         com_b = self._base_kinematics(self._qj)
         gimbal_b = self._kin.data.oMf[self._gimbal_id]
         self._gimbal_point = gimbal_b.actInv(com_b) if self._mass > 0.0 else np.zeros(3)
-        self._level = self._base_nominal.rotation @ gimbal_b.rotation
+        self._level = (
+            self._base_nominal.rotation @ gimbal_b.rotation
+            if level is None
+            else np.array(level, dtype=np.float64)
+        )
+        if self._level.shape != (3, 3):
+            raise BackendError(f"level must be a 3 × 3 rotation, got shape {self._level.shape}")
         self._q = q0
-        self._roll_pitch = (0.0, 0.0)
+        self._roll_pitch = roll_pitch(self._base_nominal.rotation @ gimbal_b.rotation, self._level)
 
     # ----------------------------------------------------------------------------- queries
 

@@ -922,6 +922,10 @@ class RunLogWriter:
                     }
                     for h in state.holds
                 ],
+                "grips": [
+                    {"link": link, "object": obj, "grasp": grasp}
+                    for link, (obj, grasp) in state.grips.items()
+                ],
                 "attached": [
                     {
                         "object": a.object,

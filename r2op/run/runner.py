@@ -230,6 +230,11 @@ class Runner:
         options: run options.
         log: where to write the run log (``None``: no log).
         progress: called as subtasks are planned and executed.
+        backend: the robot to run on instead of a :class:`SimulatedR2` built from the
+            operation's start (a real robot's interface, or a simulator set up by the
+            caller). It is taken as it is: its measured state starts the first subtask, no
+            gripper is closed for ``start.attach``, and ``--resume`` only chooses where to
+            continue.
     """
 
     def __init__(
@@ -241,6 +246,7 @@ class Runner:
         *,
         log: Path | None = None,
         progress: Progress | None = None,
+        backend: Backend | None = None,
     ) -> None:
         self.compiled = compiled
         self.load = load
@@ -248,19 +254,21 @@ class Runner:
         self.options = options or RunOptions()
         self.log_path = log
         self.progress = progress
+        self.backend = backend
         self.planner = SubtaskPlanner(compiled, robot, self.options.planner, self.options.seed)
         self.tree = FrameTree(robot)
+        start = self.planner.initial_state(load)
+        self.planner.kin.update(start.q)  # the gimbal is level at the operation's start
+        self._level = self.planner.kin.pose(self.options.simulation.gimbal_frame)[:3, :3]
 
     # ------------------------------------------------------------------------ set-up
 
-    def _backend(
+    def _simulator(
         self, state: WorldState, checkpoint: dict[str, Any] | None
     ) -> tuple[Backend, Fault | None]:
         """The simulated R2 at the start (or at a checkpoint), and the fault of closing the
-        start gripper on its handrail if that failed."""
+        start gripper on its handrail (or, resuming, of re-closing the recorded grips)."""
         options = replace(self.options.simulation, seed=self._seed())
-        self.planner.kin.update(state.q)  # the gimbal is level at the operation's start
-        self._level = self.planner.kin.pose(options.gimbal_frame)[:3, :3]
         if checkpoint is None:
             sim = SimulatedR2(self.robot, state.q, sim_objects(state), options)
             attach = self.compiled.operation.start.attach
@@ -271,10 +279,28 @@ class Runner:
             return sim, fault
         poses = {k: np.array(v) for k, v in checkpoint["object_poses"].items()}
         objects = [replace(o, pose=poses.get(o.name, o.pose)) for o in sim_objects(state)]
-        sim = SimulatedR2(self.robot, np.array(checkpoint["q"]), objects, options)
+        q = np.array(checkpoint["q"])
+        sim = SimulatedR2(self.robot, q, objects, options, level=self._level)
+        grips = [(h["link"], h["object"], h["grasp"]) for h in checkpoint["holds"]]
+        held = {link for link, _, _ in grips}
+        grips += [
+            (g["link"], g["object"], g["grasp"])
+            for g in checkpoint.get("grips", [])
+            if g["link"] not in held
+        ]
         fault = None
-        for hold in checkpoint["holds"]:
-            fault = fault or sim.gripper(hold["link"], "close", subtask="resume").fault
+        for link, obj, grasp in grips:  # handrails first (stance first), then the objects
+            closed = sim.gripper(link, "close", subtask="resume")
+            fault = fault or closed.fault
+            if fault is None and (closed.object, closed.grasp) != (obj, grasp):
+                fault = Fault(
+                    "grasp",
+                    f"resuming, {link} closed on {closed.object}/{closed.grasp}, not on the "
+                    f"recorded {obj}/{grasp}",
+                    sim.state().time,
+                    "resume",
+                    q=q,
+                )
         for item in checkpoint["attached"]:
             sim.attach(item["object"], item["link"])
         sim.events()
@@ -330,7 +356,11 @@ class Runner:
         began = time.perf_counter()
         state = self.planner.initial_state(self.load)
         checkpoint = self._checkpoint(resume) if resume is not None else None
-        backend, start_fault = self._backend(state, checkpoint)
+        start_fault: Fault | None = None
+        if self.backend is not None:
+            backend = self.backend
+        else:
+            backend, start_fault = self._simulator(state, checkpoint)
         names = [s.name for s in self.compiled.subtasks]
         begin = names.index(self.options.first) if self.options.first else 0
         if checkpoint is not None:

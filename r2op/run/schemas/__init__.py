@@ -238,6 +238,15 @@ CHECKPOINT = _root(
                     }
                 )
             ),
+            "grips": _array(
+                _object(
+                    {
+                        "link": {"type": "string"},
+                        "object": {"type": "string"},
+                        "grasp": {"type": "string"},
+                    }
+                )
+            ),
             "attached": _array(
                 _object(
                     {

@@ -239,8 +239,6 @@ def test_every_measured_sample_counts_for_the_worst_violation(
     compiled, load = operation
     runner = Runner(compiled, load, robot)
     state = runner.planner.initial_state(load)
-    runner.planner.kin.update(state.q)
-    runner._level = runner.planner.kin.pose(runner.options.simulation.gimbal_frame)[:3, :3]
     q = np.repeat(state.q[None], 21, axis=0)
     q[3, robot.q_index("r2/left_leg/joint0")] += 0.05  # rate 500 Hz, logged every 10th
     times = np.arange(21) / 500.0
@@ -253,3 +251,105 @@ def test_every_measured_sample_counts_for_the_worst_violation(
     worst = [0.0, 0.0]
     runner._check_path("reach-1", compiled.subtasks[0], state, still, None, worst)
     assert worst == [0.0, 0.0]
+
+
+def _gripping_checkpoint(
+    runner: Runner, grasp_recorded: str
+) -> tuple[dict[str, object], np.ndarray]:
+    """A checkpoint with the left foot on handrail_1 and the right palm on the bag's
+    ``right_grasp`` (the bag placed there), recorded as gripping ``grasp_recorded``."""
+    from r2op.run.runner import sim_objects
+
+    state = runner.planner.initial_state(runner.load)
+    kin = runner.planner.kin
+    kin.update(state.q)
+    palm = kin.pose("r2/right_palm")
+    foot = kin.pose("r2/left_leg/gripper/tip")
+    bag = next(o for o in sim_objects(state) if o.name == "ctb")
+    bag_pose = palm @ np.linalg.inv(bag.grasps["right_grasp"])
+    checkpoint: dict[str, object] = {
+        "index": 0,
+        "subtask": "reach-1",
+        "q": state.q.tolist(),
+        "holds": [
+            {
+                "link": "r2/left_leg/gripper/tip",
+                "object": "handrail_1",
+                "grasp": "grasp",
+                "pose": foot.tolist(),
+            }
+        ],
+        "grips": [{"link": "r2/right_palm", "object": "ctb", "grasp": grasp_recorded}],
+        "attached": [
+            {
+                "object": "ctb",
+                "link": "r2/right_palm",
+                "link_to_object": (np.linalg.inv(palm) @ bag_pose).tolist(),
+            }
+        ],
+        "object_poses": {"ctb": bag_pose.tolist()},
+    }
+    return checkpoint, bag_pose
+
+
+def test_resuming_re_closes_the_recorded_grips(
+    operation: tuple[CompiledOperation, LoadResult], robot: Robot
+) -> None:
+    """A palm that held the bag holds it again after --resume, and opening it lets go."""
+    compiled, load = operation
+    runner = Runner(compiled, load, robot)
+    checkpoint, bag_pose = _gripping_checkpoint(runner, "right_grasp")
+    state = runner.planner.initial_state(load)
+    sim, fault = runner._simulator(state, checkpoint)
+    assert fault is None
+    measured = sim.state()
+    assert measured.grips["r2/right_palm"] == ("ctb", "right_grasp")
+    assert [h.link for h in measured.holds] == ["r2/left_leg/gripper/tip"]
+    assert [(a.object, a.link) for a in measured.attached] == [("ctb", "r2/right_palm")]
+    opened = sim.gripper("r2/right_palm", "open")
+    assert opened.object == "ctb" and not opened.state.attached
+    np.testing.assert_allclose(opened.state.object_poses["ctb"], bag_pose, atol=1e-9)
+
+    wrong, _ = _gripping_checkpoint(runner, "left_grasp")
+    _, fault = runner._simulator(state, wrong)
+    assert (
+        fault is not None and fault.kind == "grasp" and "recorded ctb/left_grasp" in fault.message
+    )
+
+
+def test_a_resumed_simulator_keeps_the_start_s_level(r2c6: Robot, upright: np.ndarray) -> None:
+    """ARGOS' level is the run's, not the (drifted) state a simulator resumes from."""
+    import pinocchio as pin
+
+    from r2op.run.backend import SimulatedR2
+
+    drifted = upright.copy()
+    tilt = pin.exp3(np.array([np.radians(0.4), 0.0, 0.0]))
+    base = r2c6.base_of(upright)
+    drifted[:7] = pin.SE3ToXYZQUAT(pin.SE3(tilt @ base.rotation, base.translation))
+    assert SimulatedR2(r2c6, drifted).state().roll_pitch == (0.0, 0.0)
+    kin_level = SimulatedR2(r2c6, upright)._level
+    roll, pitch = SimulatedR2(r2c6, drifted, level=kin_level).state().roll_pitch
+    assert abs(roll) == pytest.approx(np.radians(0.4), rel=1e-6) and abs(pitch) < 1e-9
+
+
+def test_the_runner_runs_on_a_backend_it_is_given(
+    operation: tuple[CompiledOperation, LoadResult], robot: Robot
+) -> None:
+    """An injected backend is used as it is: nothing is closed for it, it is what moves."""
+    from r2op.run.backend import SimulatedR2
+    from r2op.run.runner import sim_objects
+
+    compiled, load = operation
+    probe = Runner(compiled, load, robot)
+    state = probe.planner.initial_state(load)
+    backend = SimulatedR2(robot, state.q, sim_objects(state))
+    backend.gripper("r2/left_leg/gripper/tip", "close").raise_for_fault()
+    before = backend.state().time
+    options = RunOptions(last="reach-1")
+    result = Runner(compiled, load, robot, options, backend=backend).run()
+    assert result.status == "ok", result.message
+    assert [r.status for r in result.records] == ["ok", "skipped", "skipped"]
+    assert result.robot_seconds == backend.state().time  # the clock of the given backend
+    assert backend.state().time == pytest.approx(before + result.records[0].executed_seconds)
+    assert result.records[0].executed_seconds > 0.2
