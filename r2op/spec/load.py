@@ -8,12 +8,13 @@ into the scene file. Files outside the operation's folder are refused unless all
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from r2op.check.diagnostics import Diagnostic, Severity, Span, has_errors
 from r2op.spec import codes
-from r2op.spec.models import Operation, Scene, SceneObject
+from r2op.spec.models import MeshShape, Operation, Scene, SceneObject
 from r2op.spec.source import (
     Limits,
     LocatedMapping,
@@ -220,7 +221,30 @@ def _load_scene_file(
     if parsed.tree is None:
         return None, None, diagnostics
     scene, found = validate_tree(Scene, parsed.tree)
+    if scene is not None:
+        scene = _meshes_from(scene, target.parent, folder)
     return parsed.tree, scene, diagnostics + found
+
+
+def _meshes_from(scene: Scene, scene_folder: Path, folder: Path) -> Scene:
+    """``scene`` with its mesh files (relative to the scene file, in ``scene_folder``)
+    made relative to the operation's ``folder``, where everything else resolves them."""
+    objects = {}
+    for name, obj in scene.objects.items():
+        shapes = tuple(
+            shape.model_copy(
+                update={
+                    "mesh": shape.mesh.model_copy(
+                        update={"file": os.path.relpath(scene_folder / shape.mesh.file, folder)}
+                    )
+                }
+            )
+            if isinstance(shape, MeshShape)
+            else shape
+            for shape in obj.shapes
+        )
+        objects[name] = obj.model_copy(update={"shapes": shapes})
+    return scene.model_copy(update={"objects": objects})
 
 
 def _duplicate_objects(

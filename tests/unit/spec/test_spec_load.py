@@ -56,6 +56,23 @@ def test_scene_file_is_loaded_relative_to_the_operation(tmp_path: Path) -> None:
     assert result.object_span("nothing") is None
 
 
+def test_scene_meshes_are_relative_to_the_scene_file(tmp_path: Path) -> None:
+    """A mesh named in ``scenes/rack.yaml`` as ``meshes/rack.stl`` is ``scenes/meshes/...``
+    from the operation's folder, where the planner and the collision world resolve it."""
+    scene = SCENE + "  shelf:\n    shapes:\n      - mesh: {file: meshes/rack.stl}\n"
+    write(tmp_path / "ops" / "scenes" / "rack.yaml", scene)
+    op = write(tmp_path / "ops" / "op.yaml", OPERATION.format(scene="scenes/rack.yaml"))
+    result = load_operation(op)
+    assert result.diagnostics == []
+    (shape,) = result.objects()["shelf"].shapes
+    assert Path(shape.mesh.file) == Path("scenes/meshes/rack.stl")  # type: ignore[union-attr]
+    inline = load_operation_text(
+        OPERATION.format(scene="{objects: {shelf: {shapes: [{mesh: {file: m.stl}}]}}}"), "o.yaml"
+    )
+    (shape,) = inline.objects()["shelf"].shapes
+    assert shape.mesh.file == "m.stl"  # type: ignore[union-attr]
+
+
 def test_scene_file_diagnostics_point_into_the_scene_file(tmp_path: Path) -> None:
     scene = write(tmp_path / "scenes" / "rack.yaml", SCENE.replace("0.1, 0.1", "0.1, -0.1"))
     op = write(tmp_path / "op.yaml", OPERATION.format(scene="scenes/rack.yaml"))
