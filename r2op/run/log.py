@@ -157,7 +157,7 @@ class Transform:
         }
 
 
-ShapeKind = Literal["box", "sphere", "cylinder", "capsule"]
+ShapeKind = Literal["box", "sphere", "cylinder", "capsule", "mesh"]
 _GREY = (0.7, 0.7, 0.7, 1.0)
 
 
@@ -167,19 +167,28 @@ class Shape:
 
     Attributes:
         kind: ``box`` (size = x, y, z [m]), ``sphere`` (size = radius), ``cylinder`` or
-            ``capsule`` (size = radius, length [m]; axis z, centred at the pose). Capsules are
-            drawn as a cylinder and two spheres.
+            ``capsule`` (size = radius, length [m]; axis z, centred at the pose), ``mesh``
+            (no size; ``vertices`` and ``triangles``). Capsules are drawn as a cylinder and
+            two spheres, meshes as a triangle list.
         size: dimensions [m], as above.
         pose: pose in the entity frame (4 × 4; identity by default).
         color: r, g, b, a in [0, 1].
+        vertices: a mesh's vertices in the shape frame [m] (n × 3).
+        triangles: a mesh's triangles as vertex indices (m × 3).
     """
 
     kind: ShapeKind
     size: tuple[float, ...]
     pose: FloatArray = field(default_factory=lambda: np.eye(4), compare=False)
     color: tuple[float, float, float, float] = _GREY
+    vertices: FloatArray | None = field(default=None, compare=False)
+    triangles: npt.NDArray[np.int64] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
+        if self.kind == "mesh":
+            if self.vertices is None or self.triangles is None or self.size:
+                raise ValueError("a mesh needs vertices and triangles, and no size")
+            return
         expected = {"box": 3, "sphere": 1, "cylinder": 2, "capsule": 2}[self.kind]
         if len(self.size) != expected or min(self.size) < 0.0:
             raise ValueError(f"{self.kind} needs {expected} non-negative size(s), got {self.size}")
@@ -188,12 +197,18 @@ class Shape:
     def from_dict(cls, data: Mapping[str, Any]) -> Shape:
         """A shape from a generic dict.
 
-        Keys: ``type`` (a :data:`ShapeKind`); ``size`` [x, y, z] for a box, or ``radius``
-        (and ``length`` for cylinders and capsules); ``pose`` (4 × 4) or ``position``
-        [x, y, z] and ``orientation`` [x, y, z, w]; ``color`` [r, g, b, a].
+        Keys: ``type`` (a :data:`ShapeKind`); ``size`` [x, y, z] for a box, ``radius`` (and
+        ``length`` for cylinders and capsules), or ``vertices`` and ``triangles`` for a mesh;
+        ``pose`` (4 × 4) or ``position`` [x, y, z] and ``orientation`` [x, y, z, w];
+        ``color`` [r, g, b, a].
         """
         kind = cast(ShapeKind, data["type"])
-        if kind == "box":
+        vertices = triangles = None
+        if kind == "mesh":
+            size: tuple[float, ...] = ()
+            vertices = np.array(data["vertices"], dtype=np.float64)
+            triangles = np.array(data["triangles"], dtype=np.int64)
+        elif kind == "box":
             size = tuple(float(s) for s in data["size"])
         elif kind == "sphere":
             size = (float(data["radius"]),)
@@ -207,7 +222,8 @@ class Shape:
             x, y, z, w = data.get("orientation", (0.0, 0.0, 0.0, 1.0))
             pose[:3, :3] = _rotation_of(float(x), float(y), float(z), float(w))
         color = tuple(float(c) for c in data.get("color", _GREY))
-        return cls(kind, size, pose, cast(tuple[float, float, float, float], color))
+        rgba = cast(tuple[float, float, float, float], color)
+        return cls(kind, size, pose, rgba, vertices, triangles)
 
 
 def _rotation_of(x: float, y: float, z: float, w: float) -> FloatArray:
@@ -245,10 +261,22 @@ class SceneEntity:
         cubes: list[dict[str, Any]] = []
         spheres: list[dict[str, Any]] = []
         cylinders: list[dict[str, Any]] = []
+        triangles: list[dict[str, Any]] = []
         for item in self.shapes:
             shape = item if isinstance(item, Shape) else Shape.from_dict(item)
             color = dict(zip("rgba", (float(c) for c in shape.color), strict=True))
-            if shape.kind == "box":
+            if shape.kind == "mesh":
+                assert shape.vertices is not None and shape.triangles is not None
+                triangles.append(
+                    {
+                        "pose": _pose(shape.pose),
+                        "points": [_vector(v) for v in shape.vertices.tolist()],
+                        "color": color,
+                        "colors": [],
+                        "indices": [int(i) for i in shape.triangles.reshape(-1)],
+                    }
+                )
+            elif shape.kind == "box":
                 cubes.append(
                     {"pose": _pose(shape.pose), "size": _vector(shape.size), "color": color}
                 )
@@ -292,7 +320,7 @@ class SceneEntity:
             "spheres": spheres,
             "cylinders": cylinders,
             "lines": [],
-            "triangles": [],
+            "triangles": triangles,
             "texts": [],
             "models": [],
         }

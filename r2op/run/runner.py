@@ -183,8 +183,8 @@ _OBJECT_COLOUR = (0.55, 0.55, 0.55, 1.0)
 _ROBOT_COLOUR = (0.6, 0.7, 0.9, 0.6)
 
 
-def _drawn(shape: CollisionShapeType, colour: tuple[float, float, float, float]) -> Shape | None:
-    """A collision shape as a ``/scene`` primitive (meshes are not drawn)."""
+def _drawn(shape: CollisionShapeType, colour: tuple[float, float, float, float]) -> Shape:
+    """A collision shape as a ``/scene`` primitive."""
     if isinstance(shape, Box):
         return Shape("box", tuple(shape.size), shape.pose, colour)
     if isinstance(shape, Sphere):
@@ -193,7 +193,7 @@ def _drawn(shape: CollisionShapeType, colour: tuple[float, float, float, float])
         return Shape("cylinder", (shape.radius, shape.length), shape.pose, colour)
     if isinstance(shape, Capsule):
         return Shape("capsule", (shape.radius, shape.length), shape.pose, colour)
-    return None
+    return Shape("mesh", (), shape.pose, colour, shape.vertices, shape.triangles)
 
 
 def scene_entities(robot: Robot, state: WorldState, folder: Path) -> list[SceneEntity]:
@@ -201,18 +201,13 @@ def scene_entities(robot: Robot, state: WorldState, folder: Path) -> list[SceneE
     from the collision model the planner checks (mesh files relative to ``folder``)."""
     entities = []
     for name, obj in state.objects.items():
-        shapes = [_drawn(collision_shape(s, folder), _OBJECT_COLOUR) for s in obj.shapes]
-        drawn = [s for s in shapes if s is not None]
+        drawn = [_drawn(collision_shape(s, folder), _OBJECT_COLOUR) for s in obj.shapes]
         if drawn:
             entities.append(SceneEntity(name, name, drawn, {"kind": "object"}))
     margin = robot.description.collision_margin
     for link, primitives in robot.description.collision.items():
         shapes = [_drawn(robot_shape(p, margin), _ROBOT_COLOUR) for p in primitives]
-        entities.append(
-            SceneEntity(
-                f"collision:{link}", link, [s for s in shapes if s is not None], {"kind": "robot"}
-            )
-        )
+        entities.append(SceneEntity(f"collision:{link}", link, shapes, {"kind": "robot"}))
     return entities
 
 

@@ -64,6 +64,17 @@ def run_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
                 SceneEntity("rail", "world", [Shape("cylinder", (0.015, 0.5), rotated)]),
                 SceneEntity("ctb", "ctb", [Shape("box", (0.4, 0.3, 0.25), color=(0, 0, 1, 0.5))]),
                 SceneEntity(
+                    "wedge",
+                    "world",
+                    [
+                        {
+                            "type": "mesh",
+                            "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
+                            "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+                        }
+                    ],
+                ),
+                SceneEntity(
                     "palm",
                     "r2/left_palm",
                     [

@@ -113,7 +113,17 @@ _ENTITY = _object(
         "spheres": _array(_PRIMITIVE),
         "cylinders": _array(_CYLINDER),
         "lines": {"type": "array", "maxItems": 0},
-        "triangles": {"type": "array", "maxItems": 0},
+        "triangles": _array(
+            _object(
+                {
+                    "pose": POSE,
+                    "points": _array(VECTOR3),
+                    "color": COLOR,
+                    "colors": {"type": "array", "maxItems": 0},
+                    "indices": _array({"type": "integer", "minimum": 0}),
+                }
+            )
+        ),
         "texts": {"type": "array", "maxItems": 0},
         "models": {"type": "array", "maxItems": 0},
     }

@@ -204,6 +204,27 @@ def test_scene_shapes_and_timestamps() -> None:
     assert timestamp(2.999999999) == {"sec": 2, "nsec": 999_999_999}
 
 
+def test_a_mesh_is_drawn_as_a_triangle_list() -> None:
+    """Mesh scene objects reach ``/scene`` as Foxglove triangle lists, valid by our schema."""
+    from r2op.robot.collision import Mesh
+    from r2op.run.runner import _drawn
+
+    vertices = np.array([[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]], dtype=float)
+    faces = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    pose = np.eye(4)
+    pose[:3, 3] = (0.5, 0.0, 0.2)
+    shape = _drawn(Mesh(vertices, faces, pose), (1.0, 0.0, 0.0, 1.0))
+    message = SceneEntity("wedge", "world", [shape]).message(0.0)
+    (triangles,) = message["triangles"]
+    assert [p["x"] for p in triangles["points"]] == [0.0, 0.1, 0.0, 0.0]
+    assert triangles["indices"] == faces.reshape(-1).tolist()
+    assert triangles["pose"]["position"] == {"x": 0.5, "y": 0.0, "z": 0.2}
+    update = {"deletions": [], "entities": [message]}
+    jsonschema.validate(update, json.loads(schemas.schema_text("foxglove.SceneUpdate")))
+    with pytest.raises(ValueError, match="mesh needs"):
+        Shape("mesh", ())
+
+
 def test_iter_messages_filters_topics(small_run: Path) -> None:
     faults = list(iter_messages(small_run, ["/r2op/fault"]))
     assert [m.data["kind"] for m in faults] == ["limit"]
