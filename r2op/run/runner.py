@@ -582,8 +582,9 @@ class Runner:
         writer: RunLogWriter | None,
         worst: list[float],
     ) -> None:
-        """Path-stack violations on every measured sample (the worst kept in ``worst``);
-        logged with the gimbal's tilt at the log rate.
+        """Path-stack violations on every measured sample (the worst kept in ``worst``),
+        logged at the log rate as the worst since the previous message, so that the log's
+        worst is the run's.
 
         Constraint errors are distances outside the volume [m] and beyond the tolerance
         [rad] (0 = satisfied); ``argos tilt`` is the torso's roll/pitch from level [rad]
@@ -609,19 +610,21 @@ class Runner:
         if writer is None:
             return
         step = max(1, round(simulation.rate / self.options.log_rate))
-        indices = sorted({*range(0, n, step), n - 1})
-        rotations = placements[gimbal][0][indices]
-        tilts = np.hypot(*roll_pitches(rotations, self._level).T).tolist()
-        band = simulation.safety_band
-        for i, tilt in zip(indices, tilts, strict=True):
-            errors = [ConstraintError("argos tilt", tilt, band, "rad")]
-            for c, (position, orientation) in zip(bound, violations, strict=True):
-                if c.constraint.position is not None:
-                    error = float(position[i])
-                    errors.append(ConstraintError(f"{c.name} position", error, 0.0, "m"))
-                if c.constraint.orientation is not None:
-                    error = float(orientation[i])
-                    errors.append(ConstraintError(f"{c.name} orientation", error, 0.0, "rad"))
+        logged = np.array(sorted({*range(0, n, step), n - 1}))
+        starts = np.concatenate([[0], logged[:-1] + 1])  # each message: (previous, this]
+
+        def since_previous(values: FloatArray) -> list[float]:
+            return [float(v) for v in np.maximum.reduceat(values, starts)]
+
+        tilt = np.hypot(*roll_pitches(placements[gimbal][0], self._level).T)
+        columns = [("argos tilt", since_previous(tilt), simulation.safety_band, "rad")]
+        for c, (position, orientation) in zip(bound, violations, strict=True):
+            if c.constraint.position is not None:
+                columns.append((f"{c.name} position", since_previous(position), 0.0, "m"))
+            if c.constraint.orientation is not None:
+                columns.append((f"{c.name} orientation", since_previous(orientation), 0.0, "rad"))
+        for row, i in enumerate(logged.tolist()):
+            errors = [ConstraintError(name, v[row], limit, u) for name, v, limit, u in columns]
             writer.write_constraints(float(result.times[i]), label, errors)
 
     def _pace(self, duration: float, began: float) -> None:

@@ -231,10 +231,12 @@ def test_the_summary_reports_planning_and_execution_wall_time(
 
 
 def test_every_measured_sample_counts_for_the_worst_violation(
-    operation: tuple[CompiledOperation, LoadResult], robot: Robot
+    operation: tuple[CompiledOperation, LoadResult], robot: Robot, tmp_path: Path
 ) -> None:
-    """A slip of the fixed foot between two logged samples (50 Hz) is still reported."""
+    """A slip of the fixed foot between two logged samples (50 Hz) is still reported, in
+    the summary and in the log (each message holds the worst since the previous one)."""
     from r2op.run.backend import ExecutionResult, MeasuredState
+    from r2op.run.log import RunLogWriter
 
     compiled, load = operation
     runner = Runner(compiled, load, robot)
@@ -245,8 +247,18 @@ def test_every_measured_sample_counts_for_the_worst_violation(
     measured = MeasuredState(0.0, state.q, (), {}, (), {}, (0.0, 0.0), np.zeros(3), np.zeros(3))
     result = ExecutionResult("reach-1", "ok", times, q, q, None, measured)
     worst = [0.0, 0.0]
-    runner._check_path("reach-1", compiled.subtasks[0], state, result, None, worst)
+    with RunLogWriter(tmp_path / "slip.mcap", operation="small-run", seed=0) as writer:
+        runner._check_path("reach-1", compiled.subtasks[0], state, result, writer, worst)
     assert worst[0] > 1e-3 and worst[1] > 1e-3  # [m], [rad]
+    messages = list(iter_messages(tmp_path / "slip.mcap", ["/r2op/constraints"]))
+    assert [round(m.time * 500) for m in messages] == [0, 10, 20]
+    logged = {
+        e["name"]: [m.data["errors"][k]["value"] for m in messages]
+        for k, e in enumerate(messages[0].data["errors"])
+    }
+    fixed = [v for name, v in logged.items() if name.startswith("fixed")]
+    assert sorted(max(v) for v in fixed) == pytest.approx(sorted(worst))
+    assert all(v[0] == 0.0 and v[2] == 0.0 for v in fixed)  # (0, 10] holds the slip
     still = dataclasses.replace(result, q=np.repeat(state.q[None], 21, axis=0))
     worst = [0.0, 0.0]
     runner._check_path("reach-1", compiled.subtasks[0], state, still, None, worst)
