@@ -316,7 +316,8 @@ def inspect(
     log: Annotated[Path, typer.Argument(help="An MCAP run log.", show_default=False)],
 ) -> None:
     """What a run log says: what ran, per-subtask outcome and timings, faults, violations."""
-    from r2op.run.log import read_log, render_summary
+    from r2op.run.log_reader import read_log
+    from r2op.run.render import render_summary
 
     if not log.is_file():
         errors.print(f"[bold red]error:[/] no such file: {log}")

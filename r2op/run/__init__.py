@@ -2,7 +2,10 @@
 
 - :mod:`r2op.run.trajectory`: :class:`Trajectory`, what the planner hands to a backend;
 - :mod:`r2op.run.backend`: the :class:`Backend` protocol and :class:`SimulatedR2`;
-- :mod:`r2op.run.log`: :class:`RunLogWriter`, :func:`read_log`, :func:`render_summary`.
+- :mod:`r2op.run.messages`: the channels' messages (transforms, scene entities, errors);
+- :mod:`r2op.run.log`: :class:`RunLogWriter`, writing MCAP run logs;
+- :mod:`r2op.run.log_reader`: :func:`read_log`, :func:`iter_messages`, checkpoints;
+- :mod:`r2op.run.render`: the run summary table and :func:`render_summary` of a log.
 
 Names are imported lazily so that reading a log does not load pinocchio.
 """
@@ -23,7 +26,9 @@ if TYPE_CHECKING:
         SimulatedR2,
         SimulationOptions,
     )
-    from r2op.run.log import RunLog, RunLogWriter, read_log, render_summary
+    from r2op.run.log import RunLogWriter
+    from r2op.run.log_reader import RunLog, read_log
+    from r2op.run.render import render_summary
     from r2op.run.trajectory import Trajectory
 
 _MODULES = {
@@ -35,10 +40,10 @@ _MODULES = {
     "SimObject": "backend",
     "SimulatedR2": "backend",
     "SimulationOptions": "backend",
-    "RunLog": "log",
+    "RunLog": "log_reader",
     "RunLogWriter": "log",
-    "read_log": "log",
-    "render_summary": "log",
+    "read_log": "log_reader",
+    "render_summary": "render",
     "Trajectory": "trajectory",
 }
 __all__ = [

@@ -41,16 +41,9 @@ from r2op.run.backend import (
     SimulationOptions,
     roll_pitches,
 )
-from r2op.run.log import (
-    ConstraintError,
-    FrameTree,
-    RunLogWriter,
-    SceneEntity,
-    Shape,
-    last_checkpoint,
-    read_log,
-    state_objects,
-)
+from r2op.run.log import RunLogWriter
+from r2op.run.log_reader import last_checkpoint, read_log
+from r2op.run.messages import ConstraintError, FrameTree, SceneEntity, Shape, state_objects
 from r2op.scene.world import Held, WorldState, collision_shape, pose_matrix
 from r2op.spec import models as spec
 from r2op.spec.load import LoadResult

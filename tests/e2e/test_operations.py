@@ -14,7 +14,7 @@ import pytest
 
 from r2op.compile.compiler import compile_file
 from r2op.robot.model import Robot
-from r2op.run.log import iter_messages, read_log
+from r2op.run.log_reader import iter_messages, read_log
 from r2op.run.runner import Runner, RunResult
 
 pytestmark = pytest.mark.slow

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from mcap.reader import NonSeekingReader
 
-from r2op.run.log import read_log
+from r2op.run.log_reader import read_log
 
 REPO = Path(__file__).resolve().parents[3]
 

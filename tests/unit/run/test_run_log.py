@@ -19,18 +19,10 @@ import r2op
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import Robot
 from r2op.run import schemas
-from r2op.run.log import (
-    TOPICS,
-    FrameTree,
-    RunLogWriter,
-    SceneEntity,
-    Shape,
-    Transform,
-    iter_messages,
-    read_log,
-    render_summary,
-    timestamp,
-)
+from r2op.run.log import TOPICS, RunLogWriter
+from r2op.run.log_reader import iter_messages, read_log
+from r2op.run.messages import FrameTree, SceneEntity, Shape, Transform, timestamp
+from r2op.run.render import render_summary
 from r2op.run.trajectory import Trajectory
 
 
@@ -316,3 +308,19 @@ def test_plan_text_is_that_of_json_dumps(tmp_path: Path) -> None:
             ).data
         expected = {"timestamp": timestamp(1.25), "subtask": name, **plan.to_dict()}
         assert data == json.dumps(expected, separators=(",", ":")).encode()
+
+
+def test_reading_a_log_loads_no_numerical_stack() -> None:
+    """``r2op inspect`` reads and summarises a log without numpy, pinocchio or scipy."""
+    import subprocess
+    import sys
+
+    heavy = ("numpy", "pinocchio", "coal", "ompl", "scipy")
+    code = (
+        "import sys\n"
+        "from r2op.run import read_log, render_summary, RunLog\n"
+        "import r2op.run.log_reader, r2op.run.render\n"
+        f"print(','.join(m for m in {heavy!r} if m in sys.modules))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == ""
