@@ -23,9 +23,9 @@ from typing import Any
 
 from r2op.compile.compiler import compile_file
 from r2op.robot.model import Robot
-from r2op.run.backend import SimulatedR2
 from r2op.run.log import RunLogWriter
 from r2op.run.runner import Runner
+from r2op.run.simulator import SimulatedR2
 
 REPO = Path(__file__).resolve().parents[1]
 WRITES = (

@@ -1,7 +1,9 @@
 """Execution: trajectories, backends (the ARGOS simulator) and MCAP run logs.
 
 - :mod:`r2op.run.trajectory`: :class:`Trajectory`, what the planner hands to a backend;
-- :mod:`r2op.run.backend`: the :class:`Backend` protocol and :class:`SimulatedR2`;
+- :mod:`r2op.run.backend`: the :class:`Backend` protocol and what a backend reports;
+- :mod:`r2op.run.simulator`: :class:`SimulatedR2`, the simulated R2 in ARGOS;
+- :mod:`r2op.run.runner`: :class:`~r2op.run.runner.Runner`, subtask after subtask;
 - :mod:`r2op.run.messages`: the channels' messages (transforms, scene entities, errors);
 - :mod:`r2op.run.log`: :class:`RunLogWriter`, writing MCAP run logs;
 - :mod:`r2op.run.log_reader`: :func:`read_log`, :func:`iter_messages`, checkpoints;
@@ -16,19 +18,11 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from r2op.run.backend import (
-        Backend,
-        ExecutionFault,
-        ExecutionResult,
-        Fault,
-        MeasuredState,
-        SimObject,
-        SimulatedR2,
-        SimulationOptions,
-    )
+    from r2op.run.backend import Backend, ExecutionFault, ExecutionResult, Fault, MeasuredState
     from r2op.run.log import RunLogWriter
     from r2op.run.log_reader import RunLog, read_log
     from r2op.run.render import render_summary
+    from r2op.run.simulator import SimObject, SimulatedR2, SimulationOptions
     from r2op.run.trajectory import Trajectory
 
 _MODULES = {
@@ -37,9 +31,9 @@ _MODULES = {
     "ExecutionResult": "backend",
     "Fault": "backend",
     "MeasuredState": "backend",
-    "SimObject": "backend",
-    "SimulatedR2": "backend",
-    "SimulationOptions": "backend",
+    "SimObject": "simulator",
+    "SimulatedR2": "simulator",
+    "SimulationOptions": "simulator",
     "RunLog": "log_reader",
     "RunLogWriter": "log",
     "read_log": "log_reader",

@@ -32,18 +32,11 @@ from r2op.plan.resolve import resolve_stack
 from r2op.robot.collision import Box, Capsule, Cylinder, Sphere, robot_shape
 from r2op.robot.collision import Shape as CollisionShapeType
 from r2op.robot.model import Robot
-from r2op.run.backend import (
-    Backend,
-    ExecutionResult,
-    Fault,
-    SimObject,
-    SimulatedR2,
-    SimulationOptions,
-    roll_pitches,
-)
+from r2op.run.backend import Backend, ExecutionResult, Fault
 from r2op.run.log import RunLogWriter
 from r2op.run.log_reader import last_checkpoint, read_log
 from r2op.run.messages import ConstraintError, FrameTree, SceneEntity, Shape, state_objects
+from r2op.run.simulator import SimObject, SimulatedR2, SimulationOptions, roll_pitches
 from r2op.scene.world import Held, WorldState, collision_shape, pose_matrix
 from r2op.spec import models as spec
 from r2op.spec.load import LoadResult

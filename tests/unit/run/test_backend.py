@@ -12,16 +12,8 @@ from run_helpers import LEFT_FOOT, LEFT_PALM, RIGHT_FOOT, frame_pose, handrail_a
 from run_helpers import standing as standing_sim
 
 from r2op.robot.model import Robot
-from r2op.run.backend import (
-    Backend,
-    ExecutionFault,
-    ExecutionSample,
-    Fault,
-    SimObject,
-    SimulatedR2,
-    SimulationOptions,
-    roll_pitch,
-)
+from r2op.run.backend import Backend, ExecutionFault, ExecutionSample, Fault
+from r2op.run.simulator import SimObject, SimulatedR2, SimulationOptions, roll_pitch
 from r2op.run.trajectory import Trajectory
 
 QUIET = SimulationOptions(argos_noise=0.0, leg_noise=0.0)

@@ -333,7 +333,7 @@ def test_a_resumed_simulator_keeps_the_start_s_level(r2c6: Robot, upright: np.nd
     """ARGOS' level is the run's, not the (drifted) state a simulator resumes from."""
     import pinocchio as pin
 
-    from r2op.run.backend import SimulatedR2
+    from r2op.run.simulator import SimulatedR2
 
     drifted = upright.copy()
     tilt = pin.exp3(np.array([np.radians(0.4), 0.0, 0.0]))
@@ -349,8 +349,8 @@ def test_the_runner_runs_on_a_backend_it_is_given(
     operation: tuple[CompiledOperation, LoadResult], robot: Robot
 ) -> None:
     """An injected backend is used as it is: nothing is closed for it, it is what moves."""
-    from r2op.run.backend import SimulatedR2
     from r2op.run.runner import sim_objects
+    from r2op.run.simulator import SimulatedR2
 
     compiled, load = operation
     probe = Runner(compiled, load, robot)
