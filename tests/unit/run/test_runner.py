@@ -159,7 +159,14 @@ def test_ctrl_c_closes_the_log_and_says_how_to_resume(tmp_path: Path) -> None:
     shutil.copytree(REPO / "operations" / "scenes", tmp_path / "scenes")
     path = tmp_path / "small.yaml"
     grasp = "  - name: grab-far-bag\n    action: {grasp: r2/right_palm, object: ctb}\n"
-    path.write_text(OPERATION.replace(grasp, ""))
+    # Back and forth after the first checkpoint, so that the run (paced in real time) is
+    # still going seconds later when the interrupt comes, however busy the machine is.
+    reach = OPERATION[OPERATION.index("  - name: reach-1") : OPERATION.index("  - name: grab")]
+    more = "".join(
+        reach.replace("reach-1", f"again-{k}").replace("0.36", "0.40" if k % 2 else "0.36")
+        for k in range(6)
+    )
+    path.write_text(OPERATION.replace(grasp, "") + more)
     log = tmp_path / "run.mcap"
     script = shutil.which("r2op")
     command = [script] if script else [sys.executable, "-m", "r2op.cli"]
@@ -179,6 +186,7 @@ def test_ctrl_c_closes_the_log_and_says_how_to_resume(tmp_path: Path) -> None:
     summary = read_log(log)
     assert summary.complete and summary.stop is not None
     assert summary.stop["status"] == "interrupted"
+    assert sum(s.status == "ok" for s in summary.subtasks) < 8  # it did stop early
 
 
 def test_a_start_gripper_off_its_handrail_is_a_fault_with_a_log(
