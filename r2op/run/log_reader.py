@@ -143,6 +143,9 @@ class RunLog:
 @dataclass
 class _Records:
     messages: list[LogMessage] = field(default_factory=list)
+    counts: dict[str, int] = field(default_factory=dict)
+    first: float | None = None
+    last: float | None = None
     attachments: list[LogAttachment] = field(default_factory=list)
     metadata: dict[str, dict[str, str]] = field(default_factory=dict)
     schemas: dict[str, str] = field(default_factory=dict)
@@ -150,18 +153,22 @@ class _Records:
     problem: str | None = None
 
 
-def _scan(path: Path) -> _Records:
-    """Read every complete record linearly, stopping at the first incomplete one."""
+def _scan(path: Path, topics: set[str] | None = None) -> _Records:
+    """Read every complete record linearly, stopping at the first incomplete one; decode
+    the messages of ``topics`` (all when ``None``), count and time all of them."""
     out = _Records()
     schema_names: dict[int, str] = {}
     channels: dict[int, Channel] = {}
 
     def message(record: Message) -> None:
         channel = channels[record.channel_id]
-        name = schema_names.get(channel.schema_id, "")
-        out.messages.append(
-            LogMessage(channel.topic, name, record.log_time / 1e9, json.loads(record.data))
-        )
+        time = record.log_time / 1e9
+        out.counts[channel.topic] = out.counts.get(channel.topic, 0) + 1
+        out.first = time if out.first is None else min(out.first, time)
+        out.last = time if out.last is None else max(out.last, time)
+        if topics is None or channel.topic in topics:
+            name = schema_names.get(channel.schema_id, "")
+            out.messages.append(LogMessage(channel.topic, name, time, json.loads(record.data)))
 
     def handle(record: object) -> None:
         if isinstance(record, Schema):
@@ -219,23 +226,20 @@ def iter_messages(path: str | Path, topics: Iterable[str] | None = None) -> Iter
                     json.loads(record.data),
                 )
             return
-    messages = [m for m in _scan(path).messages if wanted is None or m.topic in wanted]
-    yield from sorted(messages, key=lambda m: m.time)
+    yield from sorted(_scan(path, wanted).messages, key=lambda m: m.time)
 
 
 def read_log(path: str | Path) -> RunLog:
     """Summarise a run log: what ran, per-subtask outcome and timing, faults, worst
     constraint errors, attachments and metadata. Reads killed writers' files too."""
     path = Path(path)
-    records = _scan(path)
+    records = _scan(path, {"/r2op/subtask", "/r2op/fault", "/r2op/constraints"})
     messages = sorted(records.messages, key=lambda m: m.time)
-    topics: dict[str, int] = {}
     outcomes: dict[tuple[int, str], SubtaskOutcome] = {}
     faults: list[dict[str, Any]] = []
     worst: dict[str, Violation] = {}
     stop: dict[str, Any] | None = None
     for m in messages:
-        topics[m.topic] = topics.get(m.topic, 0) + 1
         if m.topic == "/r2op/subtask":
             key = (int(m.data["index"]), str(m.data["subtask"]))
             if m.data["event"] == "start":
@@ -263,12 +267,12 @@ def read_log(path: str | Path) -> RunLog:
         problem=records.problem,
         metadata=records.metadata,
         attachments=tuple(records.attachments),
-        topics=topics,
+        topics=records.counts,
         schemas=records.schemas,
         subtasks=tuple(sorted(outcomes.values(), key=lambda o: (o.start, o.index))),
         faults=tuple(faults),
         worst=tuple(sorted(worst.values(), key=lambda v: -abs(v.value))),
         stop=stop,
-        start_time=messages[0].time if messages else 0.0,
-        end_time=messages[-1].time if messages else 0.0,
+        start_time=records.first or 0.0,
+        end_time=records.last or 0.0,
     )

@@ -34,10 +34,10 @@ Drift and deflection are re-based whenever the set of held handrails changes (th
 base is continuous), so the state after one execution is the start of the next.
 
 The simulation is causal and open loop (the command does not depend on the measured state),
-so :meth:`SimulatedR2.execute` computes a whole execution at once: the lags as linear filters
-over all ticks, forward kinematics and the centre of mass in one loop over the ticks, the base
-composition, drift and roll/pitch vectorised; then the checks run in tick order and the motion
-is cut at the first fault, as if the ticks had been stepped one by one.
+so :meth:`SimulatedR2.execute` computes a whole execution at once: the lags over all ticks,
+forward kinematics and the centre of mass in one loop over the ticks, the base composition,
+drift and roll/pitch vectorised; then the checks run in tick order and the motion is cut at
+the first fault, as if the ticks had been stepped one by one.
 """
 
 from __future__ import annotations
@@ -50,7 +50,6 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
-from scipy.signal import lfilter
 from scipy.spatial.transform import Rotation
 
 from r2op.robot.kinematics import Kinematics
@@ -189,12 +188,18 @@ def _tilts(roll_pitch: FloatArray) -> FloatArray:
 
 def _lag(targets: FloatArray, start: FloatArray, gain: float) -> FloatArray:
     """The first-order lag ``x_k = x_(k−1) + gain (target_k − x_(k−1))`` from ``x_0 = start``
-    over the rows of ``targets`` (m, n): rows x_1 … x_m."""
-    if targets.shape[0] == 0:
-        return np.empty_like(targets)
-    zi = ((1.0 - gain) * start)[None, :]
-    out, _ = lfilter([gain], [1.0, gain - 1.0], targets, axis=0, zi=zi)
-    return np.asarray(out, dtype=np.float64)
+    over the rows of ``targets`` (m, n): rows x_1 … x_m.
+
+    A loop over the ticks (~1.5 µs a tick): ``scipy.signal.lfilter`` gives the same numbers
+    bit for bit, faster, but importing scipy.signal adds 0.36 s to every ``r2op run``.
+    """
+    out = np.empty_like(targets)
+    x = np.array(start, dtype=np.float64)
+    keep = 1.0 - gain
+    for k, target in enumerate(targets):
+        x = keep * x + gain * target
+        out[k] = x
+    return out
 
 
 def _apply(rotations: FloatArray, vectors: FloatArray) -> FloatArray:
