@@ -170,11 +170,19 @@ def test_ctrl_c_closes_the_log_and_says_how_to_resume(tmp_path: Path) -> None:
     log = tmp_path / "run.mcap"
     script = shutil.which("r2op")
     command = [script] if script else [sys.executable, "-m", "r2op.cli"]
+
+    def as_from_a_terminal() -> None:
+        # A job started in the background by a non-interactive shell (a CI script run
+        # with `&`) inherits SIGINT ignored, and Python then never raises
+        # KeyboardInterrupt; an operator's terminal delivers it.
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+
     process = subprocess.Popen(
         [*command, "run", str(path), "--log", str(log), "--realtime"],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        preexec_fn=as_from_a_terminal,
     )
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and not (log.exists() and last_checkpoint(log)):
