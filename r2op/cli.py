@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import enum
 import json
+import signal
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -33,6 +34,7 @@ class ExitCode(enum.IntEnum):
     EXECUTION_FAULT = 4
     INTERNAL = 70  # a bug of r2op (reported, never a traceback); the run log is closed
     INTERRUPTED = 130  # Ctrl-C: the robot stopped, the log closed
+    TERMINATED = 143  # SIGTERM (a job scheduler, `kill`): as Ctrl-C
 
 
 app = typer.Typer(
@@ -284,11 +286,20 @@ def run(
                 progress.show(f"{subtask.name}: {phase}")
 
         runner = Runner(compiled, load, robot, options, log=log, progress=report)
+        terminated: list[int] = []
+
+        def stop(signum: int, frame: object) -> None:
+            terminated.append(signum)
+            raise KeyboardInterrupt("terminated (SIGTERM)")
+
+        previous = signal.signal(signal.SIGTERM, stop)  # stop the robot, close the log
         try:
             outcome = runner.run(resume=resume)
         except ResumeError as error:
             errors.print(f"[bold red]error:[/] {escape(str(error))}")
             _exit(ExitCode.USAGE)
+        finally:
+            signal.signal(signal.SIGTERM, previous)
     console.print(run_table(outcome))
     errors.print(f"run log: {log} (r2op inspect {log})")
     if outcome.status == "ok":
@@ -305,7 +316,7 @@ def run(
         errors.print(f"completed up to {done.name!r}; to continue: {hint}")
     codes = {
         "planning_failed": ExitCode.PLANNING_FAILED,
-        "interrupted": ExitCode.INTERRUPTED,
+        "interrupted": ExitCode.TERMINATED if terminated else ExitCode.INTERRUPTED,
         "error": ExitCode.INTERNAL,
     }
     _exit(codes.get(outcome.status, ExitCode.EXECUTION_FAULT))

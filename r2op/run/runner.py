@@ -368,8 +368,8 @@ class Runner:
                 if record.status != "ok":
                     status = "planning_failed" if record.status == "planning_failed" else "fault"
                     message = f"subtask {subtask.name}: {record.message}"
-        except KeyboardInterrupt:
-            status, message = "interrupted", "interrupted by the operator (Ctrl-C)"
+        except KeyboardInterrupt as stop:  # Ctrl-C, or a termination the caller turned into one
+            status, message = "interrupted", str(stop) or "interrupted by the operator (Ctrl-C)"
         except Exception as error:  # a bug of r2op: stop the robot, keep the log
             status, message = "error", f"internal error: {type(error).__name__}: {error}"
         finally:

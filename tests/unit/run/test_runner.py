@@ -155,7 +155,16 @@ def test_resume_continues_from_the_recorded_state(
 
 
 @pytest.mark.slow
-def test_ctrl_c_closes_the_log_and_says_how_to_resume(tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    ("stop", "code", "reason"),
+    [
+        (signal.SIGINT, 130, "interrupted by the operator (Ctrl-C)"),
+        (signal.SIGTERM, 143, "terminated (SIGTERM)"),
+    ],
+)
+def test_ctrl_c_or_sigterm_closes_the_log_and_says_how_to_resume(
+    tmp_path: Path, stop: signal.Signals, code: int, reason: str
+) -> None:
     shutil.copytree(REPO / "operations" / "scenes", tmp_path / "scenes")
     path = tmp_path / "small.yaml"
     grasp = "  - name: grab-far-bag\n    action: {grasp: r2/right_palm, object: ctb}\n"
@@ -187,13 +196,13 @@ def test_ctrl_c_closes_the_log_and_says_how_to_resume(tmp_path: Path) -> None:
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and not (log.exists() and last_checkpoint(log)):
         time.sleep(0.2)
-    process.send_signal(signal.SIGINT)
+    process.send_signal(stop)
     _, stderr = process.communicate(timeout=60)
-    assert process.returncode == 130, stderr
-    assert "--resume" in stderr and "Traceback" not in stderr
+    assert process.returncode == code, stderr
+    assert "--resume" in stderr and "Traceback" not in stderr and reason in stderr
     summary = read_log(log)
     assert summary.complete and summary.stop is not None
-    assert summary.stop["status"] == "interrupted"
+    assert summary.stop["status"] == "interrupted" and summary.stop["message"] == reason
     assert sum(s.status == "ok" for s in summary.subtasks) < 8  # it did stop early
 
 
