@@ -290,6 +290,7 @@ def run(
 
         def stop(signum: int, frame: object) -> None:
             terminated.append(signum)
+            signal.signal(signal.SIGTERM, signal.SIG_IGN)  # once: let the log close
             raise KeyboardInterrupt("terminated (SIGTERM)")
 
         previous = signal.signal(signal.SIGTERM, stop)  # stop the robot, close the log
@@ -298,6 +299,10 @@ def run(
         except ResumeError as error:
             errors.print(f"[bold red]error:[/] {escape(str(error))}")
             _exit(ExitCode.USAGE)
+        except KeyboardInterrupt as interrupt:  # before the run and its log got going
+            why = str(interrupt) or "interrupted (Ctrl-C)"
+            errors.print(f"[bold red]stopped:[/] {escape(why)} before the first subtask")
+            _exit(ExitCode.TERMINATED if terminated else ExitCode.INTERRUPTED)
         finally:
             signal.signal(signal.SIGTERM, previous)
     console.print(run_table(outcome))

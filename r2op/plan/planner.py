@@ -94,6 +94,9 @@ class PlannerOptions:
         goal_samples: goal configurations planned to (a goal set).
         goal_attempts: seeds projected at most to find them.
         goal_sigma: Gaussian noise [rad] of the goal seeds about the start.
+        searches_after_gaps: searches run again, within ``time_limit``, when a found path
+            cannot be densified or timed (the search checks its edges every ``delta``; the
+            densification and the timed samples are finer and may collide where it did not).
         goal_restarts: random restarts of one goal seed's projection; few, since the next
             seed is itself a fresh random start (a stalled seed costs ~30 iterations a
             restart).
@@ -125,6 +128,7 @@ class PlannerOptions:
     goal_attempts: int = 40
     goal_sigma: float = 0.5
     goal_restarts: int = 1
+    searches_after_gaps: int = 2
     delta: float = 0.05
     range: float = 0.0
     intermediate_states: bool = False
@@ -583,73 +587,89 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
 
     # with no constraint the moving joints can change, every space is the plain one
     space_kind: SpaceKind = options.space if path.rows else "projected"
-    try:
-        found = ompl_bridge.search(
-            space.lower,
-            space.upper,
-            x_start,
-            x_goals,
-            function=function,
-            codimension=path.rows,
-            is_valid=valid_x,
-            options=ompl_bridge.SearchOptions(
-                time_limit=options.time_limit,
-                delta=options.delta,
-                range=options.range,
-                space=space_kind,
-                intermediate_states=options.intermediate_states,
-            ),
-            project=project_x,
-            jacobian=None if space_kind == "projected" else jacobian,
-        )
-    except ValueError as error:  # e.g. more equations than coordinates for OMPL's spaces
-        return _result(
-            "failed",
-            robot,
+    searched = 0.0  # [s] over the searches
+    result: PlanResult | None = None
+    for _ in range(1 + options.searches_after_gaps):
+        remaining = options.time_limit - searched
+        if result is not None and remaining <= 0.0:
+            break
+        try:
+            found = ompl_bridge.search(
+                space.lower,
+                space.upper,
+                x_start,
+                x_goals,
+                function=function,
+                codimension=path.rows,
+                is_valid=valid_x,
+                options=ompl_bridge.SearchOptions(
+                    time_limit=remaining,
+                    delta=options.delta,
+                    range=options.range,
+                    space=space_kind,
+                    intermediate_states=options.intermediate_states,
+                ),
+                project=project_x,
+                jacobian=None if space_kind == "projected" else jacobian,
+            )
+        except ValueError as error:  # e.g. more equations than coordinates for OMPL's spaces
+            return _result(
+                "failed",
+                robot,
+                began,
+                f"search not possible: {error}",
+                start_detail,
+                seconds_goals=sampling.seconds,
+            )
+        searched += found.seconds
+        search_stats = {
+            "seconds_goals": sampling.seconds,
+            "seconds_search": searched,
+            "tree_states": found.tree_states,
+            "projections": counter[0],
+            "goals": len(sampling.goals),
+        }
+        if not found.solved:
+            if result is not None:
+                break  # keep the earlier, more telling failure
+            timed_out = found.seconds >= remaining * 0.99 or "imeout" in found.status
+            return _result(
+                "timeout" if timed_out else "failed",
+                robot,
+                began,
+                f"no path found in {found.seconds:.3g} s ({found.status}; "
+                f"{found.tree_states} tree states, {len(sampling.goals)} goals)",
+                {
+                    **start_detail,
+                    "ompl_status": found.status,
+                    "tree_states": found.tree_states,
+                    "goals": len(sampling.goals),
+                },
+                **search_stats,
+            )
+        points = list(found.path)
+        if start_detail.get("start_projected") is not None:
+            points.insert(0, space.to_x(space.start))
+        result = _finish(
+            problem,
+            options,
+            space,
+            path,
+            (sampled, checked.worst(space.to_q(points[0]))),
+            points,
             began,
-            f"search not possible: {error}",
             start_detail,
-            seconds_goals=sampling.seconds,
+            allowance,
+            rng,
+            search_stats,
         )
-    search_stats = {
-        "seconds_goals": sampling.seconds,
-        "seconds_search": found.seconds,
-        "tree_states": found.tree_states,
-        "projections": counter[0],
-        "goals": len(sampling.goals),
-    }
-    if not found.solved:
-        timed_out = found.seconds >= options.time_limit * 0.99 or "imeout" in found.status
-        return _result(
-            "timeout" if timed_out else "failed",
-            robot,
-            began,
-            f"no path found in {found.seconds:.3g} s ({found.status}; "
-            f"{found.tree_states} tree states, {len(sampling.goals)} goals)",
-            {
-                **start_detail,
-                "ompl_status": found.status,
-                "tree_states": found.tree_states,
-                "goals": len(sampling.goals),
-            },
-            **search_stats,
-        )
-    points = list(found.path)
-    if start_detail.get("start_projected") is not None:
-        points.insert(0, space.to_x(space.start))
-    return _finish(
-        problem,
-        options,
-        space,
-        path,
-        (sampled, checked.worst(space.to_q(points[0]))),
-        points,
-        began,
-        start_detail,
-        allowance,
-        rng,
-        search_stats,
-    )
+        if result.status == "ok":
+            return result
+        # The search checks its edges every `delta`: the finer densification, or the timed
+        # samples between waypoints, found a collision or a constraint it missed. Another
+        # search finds another path.
+    assert result is not None
+    return result
 
 
 def _finish(

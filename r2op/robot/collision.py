@@ -321,8 +321,8 @@ class CollisionWorld:
     """The robot, scene objects and attached objects, checked pairwise through an ACM.
 
     The world is mutable: changing the ACM, attaching and detaching re-activate pairs
-    (under a millisecond); adding or removing an object rebuilds the geometry model and
-    broad phase (~20 ms). Do either between queries, not inside a planner's inner loop.
+    (~2 ms, resolving the ACM); adding or removing an object rebuilds the geometry model and
+    broad phase (~30 ms). Do either between queries, not inside a planner's inner loop.
     Queries are not thread-safe: use one world per thread.
 
     Args:

@@ -85,7 +85,18 @@ class SubtaskOutcome:
 
 @dataclass(frozen=True)
 class Violation:
-    """The worst error of one constraint over the run."""
+    """The worst error of one constraint over the run.
+
+    Attributes:
+        constraint: the error's name (``argos tilt``, ``<constraint> position``, …).
+        value: the error [m or rad].
+        tolerance: what it is measured against, if anything.
+        unit: ``m`` or ``rad``.
+        subtask: the subtask it happened in.
+        time: the time of the ``/r2op/constraints`` message holding it [s]: each message
+            holds the worst since the previous one, so the sample was at most one log
+            period (20 ms at 50 Hz) earlier.
+    """
 
     constraint: str
     value: float

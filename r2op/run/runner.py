@@ -347,15 +347,26 @@ class Runner:
         if checkpoint is not None:
             begin = max(begin, int(checkpoint["index"]) + 1)
         end = names.index(self.options.last) if self.options.last else len(names) - 1
-        writer = self._open_log(state, backend)
+        writer = (
+            None
+            if self.log_path is None
+            else RunLogWriter(
+                self.log_path,
+                operation=self.compiled.name,
+                seed=self._seed(),
+                robot=self.robot.name,
+            )
+        )
         records: list[SubtaskRecord] = []
         status: RunStatus = "ok"
         message: str | None = None
-        if start_fault is not None:
-            status, message = "fault", f"at the start: {start_fault.kind} fault: {start_fault}"
-            if writer is not None:
-                writer.write_fault(start_fault)
         try:
+            if writer is not None:
+                self._start_log(writer, state, backend)
+            if start_fault is not None:
+                status, message = "fault", f"at the start: {start_fault.kind} fault: {start_fault}"
+                if writer is not None:
+                    writer.write_fault(start_fault)
             for subtask in self.compiled.subtasks:
                 if not begin <= subtask.index <= end or status != "ok":
                     records.append(
@@ -392,12 +403,8 @@ class Runner:
             message,
         )
 
-    def _open_log(self, state: WorldState, backend: Backend) -> RunLogWriter | None:
-        if self.log_path is None:
-            return None
-        writer = RunLogWriter(
-            self.log_path, operation=self.compiled.name, seed=self._seed(), robot=self.robot.name
-        )
+    def _start_log(self, writer: RunLogWriter, state: WorldState, backend: Backend) -> None:
+        """The log's attachments (operation, compiled operation, robot), scene and first state."""
         source = Path(self.compiled.file)
         if source.is_file():
             writer.attach_operation(source.read_text(encoding="utf-8"), source.name)
@@ -408,7 +415,6 @@ class Runner:
         writer.write_state(
             measured.time, self.tree, measured.q, self.robot.joint_names, state_objects(measured)
         )
-        return writer
 
     # ---------------------------------------------------------------------- one subtask
 

@@ -169,6 +169,38 @@ def test_a_shortcut_through_the_box_is_made_again_at_the_fine_step(
     assert not all(_free(q) for q in straight)
 
 
+def test_a_path_that_cannot_be_densified_is_searched_again(
+    planar3: Robot, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """When every densification of the first search's path fails (a collision inside an
+    edge), the planner searches again instead of failing; with no search left, it fails."""
+    import r2op.plan.planner as planner_module
+    from r2op.plan.interpolate import Densified
+
+    real_densify, real_search = planner_module.densify, planner_module.ompl_bridge.search
+    searches: list[int] = []
+
+    def counted_search(*args, **kwargs):  # type: ignore[no-untyped-def]
+        searches.append(1)
+        return real_search(*args, **kwargs)
+
+    def first_path_fails(path, *args, **kwargs):  # type: ignore[no-untyped-def]
+        if len(searches) == 1:  # every densification of the first search's path
+            return Densified(tuple(path[:1]), False, 0, 0)
+        return real_densify(path, *args, **kwargs)
+
+    monkeypatch.setattr(planner_module.ompl_bridge, "search", counted_search)
+    monkeypatch.setattr(planner_module, "densify", first_path_fails)
+    problem = _planar_problem(planar3, heading=False)
+    result = plan(problem, PlannerOptions(seed=1))
+    _check_trajectory(problem, result)
+    assert len(searches) == 2
+    searches.clear()
+    failed = plan(problem, PlannerOptions(seed=1, searches_after_gaps=0))
+    assert failed.status == "failed" and "interpolation" in (failed.message or "")
+    assert len(searches) == 1
+
+
 def test_start_in_collision_and_unreachable_goals_are_data(planar3: Robot) -> None:
     problem = _planar_problem(planar3, heading=False)
     blocked = replace(problem, start=planar3.configuration({"joint1": 0.1}))

@@ -284,11 +284,18 @@ def test_acm_changes_and_attachments_agree_with_a_fresh_world(r2: Robot, ready: 
     fresh.attach("tool", "r2/left_palm", ready, touch_links=[HAND])
     assert edited.enabled_pairs() == fresh.enabled_pairs()
     assert edited.pair_count == fresh.pair_count
+    verdicts = []
     for _ in range(60):
         q = ready.copy()
         q[7:] = np.clip(q[7:] + rng.uniform(-0.4, 0.4, r2.nv - 6), r2.lower, r2.upper)
-        assert edited.in_collision(q) == fresh.in_collision(q)
+        verdicts.append(fresh.in_collision(q))
+        assert edited.in_collision(q) == verdicts[-1]
         assert edited.contacts(q) == fresh.contacts(q)
+    assert any(verdicts) and not all(verdicts)
+    # Detached back into the world, the tool is a static object again, as in a fresh world.
+    edited.detach("tool", ready)
+    static = CollisionWorld(r2, [edited.objects["tool"], objects[1]], edited.acm)
+    assert edited.enabled_pairs() == static.enabled_pairs()
 
 
 def test_a_moved_object_is_checked_where_it_now_is(r2: Robot, ready: np.ndarray) -> None:

@@ -130,8 +130,17 @@ def test_samples_are_sample_at_each_time(trajectory: Trajectory) -> None:
     times = np.array([-1.0, 0.0, 0.25, 1.0, 1.0 + 1e-9, 2.0, 2.999, 3.0, 4.0])
     many = trajectory.samples(times)
     assert many.shape == (len(times), 9)
-    for t, row in zip(times, many, strict=True):
-        np.testing.assert_allclose(row, trajectory.sample(float(t)), rtol=0, atol=1e-15)
+    knots, q = trajectory.times, trajectory.q
+    for t, row in zip(times, many, strict=True):  # against a by-hand interpolation
+        tc = min(max(float(t), 0.0), float(knots[-1]))
+        k = min(int(np.searchsorted(knots, tc, side="right")) - 1, len(knots) - 2)
+        u = (tc - knots[k]) / (knots[k + 1] - knots[k])
+        np.testing.assert_allclose(row[:3], (1 - u) * q[k, :3] + u * q[k + 1, :3], atol=1e-12)
+        np.testing.assert_allclose(row[7:], (1 - u) * q[k, 7:] + u * q[k + 1, 7:], atol=1e-12)
+        r0, r1 = (pin.XYZQUATToSE3(q[j, :7]).rotation for j in (k, k + 1))
+        expected = r0 @ pin.exp3(u * pin.log3(r0.T @ r1))  # slerp = geodesic on SO(3)
+        got = pin.XYZQUATToSE3(row[:7]).rotation
+        np.testing.assert_allclose(got, expected, atol=1e-9)
     np.testing.assert_allclose(many[0], trajectory.q[0])
     np.testing.assert_allclose(many[-1], trajectory.q[-1])
     np.testing.assert_allclose(many[2, 7:], [0.25, 0.5])
