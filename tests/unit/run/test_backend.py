@@ -441,3 +441,83 @@ def test_monitor_and_checks_run_in_tick_order(r2c6: Robot, upright: np.ndarray) 
     assert kinds[:11] == ["monitor"] * 9 + ["collision", "monitor"]
     assert len(order) == 25 and kinds.count("collision") == 2
     assert result.fault is not None and len(result.times) == 24  # ticks 0 … 23
+
+
+# ------------------------------------------- the batch against a tick-by-tick reference
+
+
+def _stepped(sim: SimulatedR2, trajectory: Trajectory) -> np.ndarray:
+    """The measured configurations of ``trajectory`` on ``sim`` stepped one tick at a time:
+    the module docstring's per-tick equations, written out independently of the batch (the
+    seeded noise drawn as ``execute`` draws it). White-box: it reads ``sim``'s state."""
+    opts = sim.options
+    sim._noise_theta = np.array([*sim._rng.normal(0.0, opts.argos_noise, 2), 0.0])
+    sim._noise_delta = float(sim._rng.normal(0.0, opts.leg_noise))
+    dt = 1.0 / opts.rate
+    alpha = 1.0 - math.exp(-dt / opts.time_constant)
+    beta = 1.0 - math.exp(-dt / opts.argos_time_constant)
+    steps = math.ceil((trajectory.duration + opts.settle_time) / dt - 1e-9)
+    model, data = sim._kin.model, sim._kin.data
+    qj, nominal = sim._qj.copy(), sim._base_nominal
+    theta, delta = sim._theta.copy(), sim._delta.copy()
+    out = [sim.state().q.copy()]
+    for k in range(1, steps + 1):
+        command = trajectory.sample(k * dt)
+        qj = qj + alpha * (command[7:] - qj)
+        if sim._anchor is None:
+            nominal = nominal * pin.exp6(
+                pin.log6(nominal.actInv(sim.robot.base_of(command))) * alpha
+            )
+        q_base = np.concatenate([[0, 0, 0, 0, 0, 0, 1.0], qj])
+        com_b = np.array(pin.centerOfMass(model, data, q_base))
+        pin.updateFramePlacements(model, data)
+        if sim._anchor is not None:
+            frame_id, pose = sim._anchor
+            nominal = pose * data.oMf[frame_id].inverse()
+        gimbal_point = nominal.act(data.oMf[sim._gimbal_id].act(sim._gimbal_point))
+        com = nominal.act(com_b)
+        d = com - gimbal_point
+        target = sim._mass * opts.gravity / opts.argos_stiffness * np.array([-d[1], d[0], 0.0])
+        target = target + sim._noise_theta
+        norm = np.linalg.norm(target)
+        target = target if norm <= opts.argos_max_drift else target * opts.argos_max_drift / norm
+        theta = theta + beta * (target - theta)
+        pivot = gimbal_point if sim._anchor is None else sim._anchor[1].translation
+        if len(sim._holds) == 1:
+            lever = com - pivot
+            sag = opts.leg_compliance * math.hypot(lever[0], lever[1]) + sim._noise_delta
+            sag = min(max(sag, 0.0), opts.leg_deflection_max)
+            delta = delta + beta * (np.array([0.0, 0.0, -sag]) - delta)
+        rotation = pin.exp3(sim._drift_gain * (theta - sim._theta_bias))
+        drift = pin.SE3(rotation, pivot - rotation @ pivot)
+        base = pin.SE3(np.eye(3), delta - sim._delta_bias) * drift * nominal
+        out.append(np.concatenate([pin.SE3ToXYZQUAT(base), qj]))
+    return np.array(out)
+
+
+def _same_pose(a: np.ndarray, b: np.ndarray) -> None:
+    """Configurations equal, base quaternions up to sign."""
+    np.testing.assert_allclose(a[:, :3], b[:, :3], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(a[:, 7:], b[:, 7:], rtol=0, atol=1e-12)
+    dots = np.abs(np.einsum("ij,ij->i", a[:, 3:7], b[:, 3:7]))
+    np.testing.assert_allclose(dots, 1.0, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("feet", [(), (LEFT_FOOT,), (LEFT_FOOT, RIGHT_FOOT)])
+def test_the_batch_equals_stepping_tick_by_tick(
+    r2c6: Robot, upright: np.ndarray, feet: tuple[str, ...]
+) -> None:
+    """Free-floating, single and double stance: drift, sag and base as a per-tick loop."""
+    options = SimulationOptions(seed=4)
+    target = moved(r2c6, upright, **ARMS)
+    if not feet:
+        target = target.copy()
+        target[:3] += (0.02, -0.01, 0.03)  # ARGOS carries the free robot along the plan
+    trajectory = line(upright, target, 1.0)
+    batch = standing_sim(r2c6, upright, options, *feet)
+    reference = standing_sim(r2c6, upright, options, *feet)
+    result = batch.execute(trajectory)
+    assert result.ok
+    expected = _stepped(reference, trajectory)
+    _same_pose(result.q, expected)
+    assert np.abs(result.q[-1, :7] - upright[:7]).max() > 1e-4  # the base did move
