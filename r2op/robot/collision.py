@@ -321,7 +321,7 @@ class CollisionWorld:
     """The robot, scene objects and attached objects, checked pairwise through an ACM.
 
     The world is mutable: changing the ACM, attaching and detaching re-activate pairs
-    (~2 ms, resolving the ACM); adding or removing an object rebuilds the geometry model and
+    (~0.6 ms, resolving the ACM); adding or removing an object rebuilds the geometry model and
     broad phase (~30 ms). Do either between queries, not inside a planner's inner loop.
     Queries are not thread-safe: use one world per thread.
 
@@ -421,6 +421,9 @@ class CollisionWorld:
         candidates = np.zeros((n, n), dtype=bool)
         candidates[first[keep], second[keep]] = True
         geom_model.setCollisionPairs(candidates, True)
+        pairs = geom_model.collisionPairs
+        self._pair_first = np.fromiter((p.first for p in pairs), dtype=np.int64, count=len(pairs))
+        self._pair_second = np.fromiter((p.second for p in pairs), dtype=np.int64, count=len(pairs))
         # The manager holds raw pointers to geom_model/geom_data: keep them alive with it.
         self._geom_model = geom_model
         self._geom_data = geom_model.createData()
@@ -466,9 +469,7 @@ class CollisionWorld:
         robot_enabled = ~allowed & np.logical_and.outer(self._is_robot, self._is_robot)
         np.fill_diagonal(robot_enabled, False)
         allowed |= np.logical_and.outer(static, static)
-        pairs = self._geom_model.collisionPairs
-        first = np.fromiter((p.first for p in pairs), dtype=np.int64, count=len(pairs))
-        second = np.fromiter((p.second for p in pairs), dtype=np.int64, count=len(pairs))
+        first, second = self._pair_first, self._pair_second
         ids = self._owner_ids
         self._active = ~allowed[ids[first], ids[second]]
         candidate = np.zeros_like(robot_enabled)
