@@ -424,6 +424,9 @@ class CollisionWorld:
         pairs = geom_model.collisionPairs
         self._pair_first = np.fromiter((p.first for p in pairs), dtype=np.int64, count=len(pairs))
         self._pair_second = np.fromiter((p.second for p in pairs), dtype=np.int64, count=len(pairs))
+        candidate_bodies = np.zeros((len(bodies), len(bodies)), dtype=bool)
+        candidate_bodies[owner_ids[self._pair_first], owner_ids[self._pair_second]] = True
+        self._candidate_bodies = candidate_bodies | candidate_bodies.T  # body pairs with a pair
         # The manager holds raw pointers to geom_model/geom_data: keep them alive with it.
         self._geom_model = geom_model
         self._geom_data = geom_model.createData()
@@ -472,9 +475,7 @@ class CollisionWorld:
         first, second = self._pair_first, self._pair_second
         ids = self._owner_ids
         self._active = ~allowed[ids[first], ids[second]]
-        candidate = np.zeros_like(robot_enabled)
-        candidate[ids[first], ids[second]] = True
-        if (robot_enabled & ~(candidate | candidate.T)).any():
+        if (robot_enabled & ~self._candidate_bodies).any():
             self._rebuild()  # the ACM enables a robot pair that is not a candidate
             return
         n = len(self._owners)

@@ -11,7 +11,6 @@ per sample. Poses are 4 × 4 transforms [m]; times the simulation clock [s].
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal, cast
@@ -158,22 +157,10 @@ class Shape:
             pose = np.eye(4)
             pose[:3, 3] = data.get("position", (0.0, 0.0, 0.0))
             x, y, z, w = data.get("orientation", (0.0, 0.0, 0.0, 1.0))
-            pose[:3, :3] = _rotation_of(float(x), float(y), float(z), float(w))
+            pose[:3, :3] = Rotation.from_quat([float(x), float(y), float(z), float(w)]).as_matrix()
         color = tuple(float(c) for c in data.get("color", _GREY))
         rgba = cast(tuple[float, float, float, float], color)
         return cls(kind, size, pose, rgba, vertices, triangles)
-
-
-def _rotation_of(x: float, y: float, z: float, w: float) -> FloatArray:
-    n = math.sqrt(x * x + y * y + z * z + w * w)
-    x, y, z, w = x / n, y / n, z / n, w / n
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 @dataclass(frozen=True)
@@ -353,22 +340,18 @@ class FrameTree:
     def link_poses(self, qs: FloatArray) -> FloatArray:
         """Pose of each moving link in its parent (:attr:`moving`) at each configuration:
         shape (n, nq) → (n, links, 4, 4)."""
-        kin, needed = self._kin, self._needed
-        placements = np.empty((len(qs), len(needed), 4, 4))
-        for i, q in enumerate(qs):
-            kin.update(q)
-            world = kin.data.oMf
-            for k, frame_id in enumerate(needed):
-                placements[i, k] = world[frame_id].homogeneous
-        child = placements[:, self._children]
+        placed = self._kin.placements(qs, self._needed)
+        rotations = np.stack([placed[f][0] for f in self._needed], axis=1)  # (n, k, 3, 3)
+        positions = np.stack([placed[f][1] for f in self._needed], axis=1)  # (n, k, 3)
         rooted = self._parents < 0
-        parent = placements[:, np.where(rooted, 0, self._parents)]
-        rotation_t = np.swapaxes(parent[..., :3, :3], -1, -2)
-        out = np.empty_like(child)
-        out[..., :3, :3] = rotation_t @ child[..., :3, :3]
-        out[..., :3, 3] = (rotation_t @ (child[..., :3, 3] - parent[..., :3, 3])[..., None])[..., 0]
-        out[..., 3, :] = (0.0, 0.0, 0.0, 1.0)
-        out[:, rooted] = child[:, rooted]
+        parents = np.where(rooted, 0, self._parents)
+        rotation_t = np.swapaxes(rotations[:, parents], -1, -2)
+        rotation_t[:, rooted] = np.eye(3)  # links on the world: their world pose
+        origin = np.where(rooted[None, :, None], 0.0, positions[:, parents])
+        out = np.zeros((len(qs), len(self._children), 4, 4))
+        out[..., :3, :3] = rotation_t @ rotations[:, self._children]
+        out[..., :3, 3] = (rotation_t @ (positions[:, self._children] - origin)[..., None])[..., 0]
+        out[..., 3, 3] = 1.0
         return out
 
 
