@@ -15,8 +15,16 @@ planner of Berenson, Srinivasa & Kuffner (2011) that the r2op paper builds on:
   which use only ``function`` / ``jacobian`` and assume *equality* constraints.
 
 Facts measured on this stack (docs/stack-notes): a validity checker must return a Python
-``bool``; OMPL's RNG is seeded once per process (:func:`seed_once`); ``delta`` is both the
-step of the discrete geodesic and the collision resolution of an edge.
+``bool``; ``delta`` is both the step of the discrete geodesic and the collision resolution of
+an edge.
+
+A search is reproducible on its own: OMPL gives every random generator it creates a seed
+drawn from one process-wide seed generator, and ``RNG.setSeed`` re-seeds that generator
+whenever it is called (OMPL logs an error after the first time; the log is off). Each search
+seeds it with its own seed before it creates its state space, sampler and planner, so the
+same search gives the same path whatever ran before it in the process. It stops after
+``iterations`` iterations of RRTConnect (a termination condition that counts its calls);
+the time limit is only a safety net, and the result says when it fired.
 """
 
 from __future__ import annotations
@@ -33,22 +41,16 @@ from ompl import geometric as og
 from ompl import util as ou
 
 FloatArray = npt.NDArray[np.float64]
+Into = Callable[[FloatArray, FloatArray], None]
+"""A callback that writes its value at ``x`` into ``out`` (OMPL's function and Jacobian)."""
 SpaceKind = Literal["projected", "newton", "tangent_bundle", "atlas"]
 
 ou.setLogLevel(ou.LogLevel.LOG_NONE)
-_seeded: list[int] = []
 
 
-def seed_once(seed: int) -> int:
-    """Seed OMPL's random generator; OMPL honours only the first call in a process.
-
-    Returns:
-        the seed in force (the first one given in this process).
-    """
-    if not _seeded:
-        ou.RNG.setSeed(int(seed) % (2**31 - 1) + 1)
-        _seeded.append(int(seed))
-    return _seeded[0]
+def seed(value: int) -> None:
+    """Re-seed OMPL's seed generator: the generators created next get seeds from ``value``."""
+    ou.RNG.setSeed(int(value) % (2**31 - 1) + 1)
 
 
 @dataclass(frozen=True)
@@ -56,7 +58,9 @@ class SearchOptions:
     """Options of one constrained RRTConnect search.
 
     Attributes:
-        time_limit: wall-clock budget [s].
+        iterations: RRTConnect iterations at most (the budget).
+        time_limit: wall-clock safety net [s]: stops a search that the budget did not.
+        seed: the seed of OMPL's generators for this search.
         delta: step of the discrete geodesic between states; also the collision and
             constraint resolution of an edge [ambient units: m / rad].
         lambda_: largest ratio of a geodesic step to ``delta`` before OMPL counts the
@@ -70,7 +74,9 @@ class SearchOptions:
             extension still grows the tree up to the obstacle).
     """
 
-    time_limit: float = 5.0
+    iterations: int = 20_000
+    time_limit: float = 60.0
+    seed: int = 0
     delta: float = 0.05
     lambda_: float = 2.0
     range: float = 0.0
@@ -90,6 +96,8 @@ class SearchResult:
         status: OMPL's planner status as text.
         seconds: time spent in ``solve`` [s].
         tree_states: vertices in the two trees when the search stopped.
+        iterations: RRTConnect iterations run.
+        timed_out: the time limit (the safety net) stopped the search.
     """
 
     path: tuple[FloatArray, ...]
@@ -97,6 +105,8 @@ class SearchResult:
     status: str
     seconds: float
     tree_states: int
+    iterations: int = 0
+    timed_out: bool = False
 
 
 class _Constraint(ob.Constraint):  # type: ignore[misc]
@@ -107,8 +117,8 @@ class _Constraint(ob.Constraint):  # type: ignore[misc]
         self,
         dimension: int,
         codimension: int,
-        function: Callable[[FloatArray], FloatArray],
-        jacobian: Callable[[FloatArray], FloatArray] | None,
+        function: Into,
+        jacobian: Into | None,
         project: Callable[[FloatArray], bool] | None,
     ) -> None:
         super().__init__(dimension, codimension)
@@ -117,17 +127,12 @@ class _Constraint(ob.Constraint):  # type: ignore[misc]
         self._project = project
 
     def function(self, x: FloatArray, out: FloatArray) -> None:
-        value = self._function(np.asarray(x))
-        if len(value) == len(out):
-            out[:] = value
-        else:  # more rows than the co-dimension allows: keep the norm (what isSatisfied uses)
-            out[:] = 0.0
-            out[0] = float(np.linalg.norm(value))
+        self._function(x, out)
 
     def jacobian(self, x: FloatArray, out: FloatArray) -> None:
         if self._jacobian is None:
             raise NotImplementedError("this constraint projects with r2op's own solver")
-        out[:, :] = self._jacobian(np.asarray(x))
+        self._jacobian(x, out)
 
 
 class _ProjectingConstraint(_Constraint):
@@ -152,28 +157,31 @@ def search(
     start: FloatArray,
     goals: Sequence[FloatArray],
     *,
-    function: Callable[[FloatArray], FloatArray],
+    function: Into,
     codimension: int,
     is_valid: Callable[[FloatArray], bool],
     options: SearchOptions,
     project: Callable[[FloatArray], bool] | None = None,
-    jacobian: Callable[[FloatArray], FloatArray] | None = None,
+    jacobian: Into | None = None,
 ) -> SearchResult:
     """Plan from ``start`` to any of ``goals`` with RRTConnect on a constrained state space.
 
     Args:
         lower, upper: bounds of the ambient space.
         start, goals: ambient points, each already on the constraint set.
-        function: the constraint function, ``codimension`` values, zero on the set.
+        function: writes the constraint function at ``x`` into ``out`` (``codimension``
+            values, zero on the set; with fewer values than rows, their norm first).
         codimension: rows of ``function``; below the ambient dimension.
         is_valid: True for a point that is collision-free and within limits (and, with our
             projection, on the constraint set).
         options: the search options.
         project: moves a point onto the constraint set in place, False when it cannot
             (required for ``space="projected"``).
-        jacobian: ``∂function/∂x`` (codimension × dimension), required for the other spaces.
+        jacobian: writes ``∂function/∂x`` (codimension × dimension) into ``out``; required
+            for the other spaces.
     """
     dimension = len(start)
+    seed(options.seed)
     if options.space == "projected" and project is None:
         raise ValueError("the projected space needs a project callback")
     if options.space != "projected" and jacobian is None:
@@ -230,7 +238,20 @@ def search(
     setup.setPlanner(planner)
     setup.setup()
     began = time.perf_counter()
-    status = setup.solve(options.time_limit)
+    deadline = began + options.time_limit
+    counted = [0]
+    fired: list[bool] = []
+
+    def stop() -> bool:
+        counted[0] += 1
+        if counted[0] > options.iterations:
+            return True
+        if time.perf_counter() > deadline:
+            fired.append(True)
+            return True
+        return False
+
+    status = setup.solve(ob.PlannerTerminationCondition(stop))
     seconds = time.perf_counter() - began
     data = ob.PlannerData(info)
     planner.getPlannerData(data)
@@ -247,4 +268,6 @@ def search(
         status=str(status.asString()) if hasattr(status, "asString") else str(status),
         seconds=seconds,
         tree_states=int(data.numVertices()),
+        iterations=min(counted[0], options.iterations),
+        timed_out=bool(fired) and not solved,
     )

@@ -16,7 +16,6 @@ plan from the *measured* state instead of the planned one.
 from __future__ import annotations
 
 import json
-import math
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass, field, replace
@@ -188,20 +187,13 @@ class SubtaskPlanner:
                 state = state.release(name, self.kin)
         return state
 
-    def _options(
-        self, subtask: CompiledSubtask, path: Sequence[StackEntry] | None = None
-    ) -> PlannerOptions:
+    def _options(self, subtask: CompiledSubtask) -> PlannerOptions:
         chosen = dict(subtask.planner)
         seed = self.seed if self.seed is not None else int(chosen.get("seed", self.options.seed))
-        stack = subtask.path_stack if path is None else path
-        space = self.options.space
-        if space == "projected" and stack and all(_is_equality(e) for e in stack):
-            space = "tangent_bundle"
         return replace(
             self.options,
             time_limit=float(chosen.get("time_limit", self.options.time_limit)),
             seed=seed + subtask.index,
-            space=space,
         )
 
     def collision_world(
@@ -272,6 +264,7 @@ class SubtaskPlanner:
             goal_relatives=goal_r,
             joint_goal=subtask.joint_goal,
             is_valid=lambda q: not world.in_collision(q),
+            contacts=world.contacts,
             workspace=self._workspace(subtask, state),
             name=subtask.name,
         )
@@ -354,7 +347,7 @@ class SubtaskPlanner:
         problem = self._problem(
             docking, state, previous.path_stack, world, [target], joints, floating_base=False
         )
-        options = self._options(subtask, previous.path_stack)
+        options = self._options(subtask)
         result = self._attempts(subtask, problem, options)
         if result.status != "ok":
             return [result], f"dock {result.status}: {result.message}"
@@ -374,38 +367,6 @@ class SubtaskPlanner:
             if subtask.kind == "motion":
                 return subtask
         return None
-
-
-EQUALITY_POSITION = 0.005
-"""A path constraint held within this [m] about its captured target is treated as an equation."""
-EQUALITY_ORIENTATION = 0.01
-"""The same [rad] for each bounded orientation axis."""
-
-
-def _is_equality(item: StackEntry) -> bool:
-    """Whether a path constraint is tight about a target captured at the start: the start
-    satisfies it exactly, so it can be planned as the equation "stay as you are" on the axes
-    it bounds (OMPL's tangent-bundle space, measured 6x faster than projection on these
-    manifolds: docs/performance.md). The sampled trajectory is still checked against the
-    constraint as written."""
-    e = item.entry
-    if e.target != "current":
-        return False
-    position = e.position
-    if position is not None:
-        size = position.model_dump(exclude_none=True)
-        ((kind, value),) = size.items()
-        if kind == "sphere" and float(value) > EQUALITY_POSITION:
-            return False
-        if kind == "box" and max(value) > 2 * EQUALITY_POSITION:
-            return False
-        if kind not in ("sphere", "box"):
-            return False
-    if e.orientation is not None:
-        bounded = [t for t in e.orientation if math.isfinite(t) and t < math.pi]
-        if any(t > EQUALITY_ORIENTATION for t in bounded):
-            return False
-    return position is not None or e.orientation is not None
 
 
 def plan_operation(

@@ -1,34 +1,39 @@
-"""The subtask planner: start check, goal sampling, constrained search, smoothing, timing.
+"""The subtask planner: start check, goal sampling, constrained search, finishing.
 
 Section IV-C of the r2op paper. A subtask is a start configuration, a sorted *path stack*
 (constraints every waypoint satisfies) and a sorted *goal stack* (the path stack plus the goal
-constraints). :func:`plan`:
+constraints). :func:`plan` runs four steps, each returning its result or a failure:
 
-1. checks the start against the path stack (a violation within ``start_tolerance`` is removed
-   by projecting the start — a tiny first move; beyond it the status is ``start_invalid``);
-2. samples goal configurations by projecting seeds onto the goal stack (:mod:`r2op.plan.goals`);
-3. searches with RRTConnect over OMPL's ``ProjectedStateSpace`` whose projection is r2op's
-   sorted hierarchical projection onto the path stack: the CBiRRT2 planner of Berenson,
-   Srinivasa & Kuffner (2011) as OMPL's constrained planning framework (Kingston, Moll &
-   Kavraki 2018) realises it (:mod:`r2op.plan.ompl_bridge`);
-4. shortcuts and interpolates with projection (:mod:`r2op.plan.interpolate`) so consecutive
-   waypoints are within ``resolution`` and every waypoint is on the path stack;
-5. times the path with toppra (Pham & Pham 2018) under the joint limits
-   (:mod:`r2op.plan.timing`), samples it at the controller rate, checks every sample against the
-   path stack and ``is_valid``, and refines the path where a sample fails (bounded).
+1. **start** — checks the start against the limits, the workspace, the path stack (a
+   violation within ``start_tolerance`` is removed by projecting the start: a tiny first
+   move; beyond it the status is ``start_invalid``) and collisions (naming the pairs);
+2. **goals** — samples goal configurations by projecting local and global seeds onto the goal
+   stack (:mod:`r2op.plan.goals`);
+3. **search** — RRTConnect over one of OMPL's constrained state spaces: the CBiRRT2 planner
+   of Berenson, Srinivasa & Kuffner (2011) as OMPL's constrained planning framework
+   (Kingston, Moll & Kavraki 2018) realises it (:mod:`r2op.plan.ompl_bridge`). When every
+   path constraint the subtask moves is *tight* (a volume within ``EQUALITY_POSITION`` and
+   tolerances within ``EQUALITY_ORIENTATION``: fixed links, ARGOS, a gripper held level) it is
+   planned as the equation "stay as at the start" in the tangent-bundle space (measured 6–10×
+   faster on such manifolds, docs/performance.md); otherwise the projected space calls r2op's
+   sorted hierarchical projection;
+4. **finish** — shortcuts, densifies, times and checks the path (:mod:`r2op.plan.finish`);
+   a path whose densification or samples fail is searched again (``searches_after_gaps``).
 
-The ambient coordinates are :class:`r2op.plan.space.AmbientSpace`'s. The floating base is timed
-with the joints under generous limits of its own (``base_velocity``, ``base_acceleration``): it
-follows the joints through the constraints, so the joint limits bind. Infeasible problems
-return a status with a message and details; they never raise. The same problem and seed give
-the same plan in a fresh process (OMPL's generator is seeded once per process; the call
-sequence is deterministic unless the time limit is what stops the search).
+The ambient coordinates are :class:`r2op.plan.space.AmbientSpace`'s; constraints are
+evaluated by the compiled kernel (:mod:`r2op.plan.stack`). The work is bounded by counts
+(goal attempts, search iterations, refinements), so a plan depends only on the problem and its
+seed — not on how busy the machine is, nor on what ran before in the process: numpy's
+generator and OMPL's are seeded from ``seed`` for every plan. ``time_limit`` is a safety net
+on the search that the result reports when it fires. Infeasible problems return a status with
+a message, details and, where one helps, a hint; they never raise.
 """
 
 from __future__ import annotations
 
 import math
 import time
+from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal
@@ -37,20 +42,28 @@ import numpy as np
 import numpy.typing as npt
 
 from r2op.plan import ompl_bridge
-from r2op.plan.constraints import BoundConstraint, PoseConstraint, PositionVolume
-from r2op.plan.goals import sample_goals
-from r2op.plan.interpolate import densify, distance, path_length, shortcut
+from r2op.plan.constraints import PoseConstraint, PositionVolume
+from r2op.plan.finish import Finished, FinishOptions, finish
+from r2op.plan.goals import GoalSampling, sample_goals
 from r2op.plan.ompl_bridge import SpaceKind
-from r2op.plan.projection import Level, ProjectionOptions, ProjectionResult, Projector
+from r2op.plan.projection import ProjectionOptions
 from r2op.plan.space import AmbientSpace
-from r2op.plan.timing import TimingMethod, parameterize
+from r2op.plan.stack import BoundStack, Ordering
+from r2op.plan.timing import TimingMethod
+from r2op.robot.collision import Contact
 from r2op.robot.kinematics import Kinematics
-from r2op.robot.model import BASE_NQ, Robot
+from r2op.robot.model import Robot
 from r2op.run.trajectory import Trajectory
 
 FloatArray = npt.NDArray[np.float64]
 Status = Literal["ok", "start_invalid", "no_goal", "timeout", "failed"]
-Ordering = Literal["sorted", "single_level"]
+PlannerSpace = Literal["auto", "projected", "newton", "tangent_bundle", "atlas"]
+
+EQUALITY_POSITION = 0.01
+"""A path constraint whose position volume is within this [m] of its centre (sphere radius,
+box half-edge) is *tight*: it can be planned as the equation "stay as at the start"."""
+EQUALITY_ORIENTATION = 0.01
+"""The same [rad] for each bounded orientation axis."""
 
 
 @dataclass(frozen=True)
@@ -66,6 +79,7 @@ class PlanningProblem:
         goal_globals, goal_relatives: the sorted goal stack (path stack + goal constraints).
         joint_goal: joint angles [rad] the goal must have, instead of or besides pose goals.
         is_valid: collision check of a configuration (ACM, attached objects); ``None`` = none.
+        contacts: the pairs in contact at a configuration, deepest first (for diagnostics).
         workspace: base position bounds (lower, upper) in the world [m].
         name: the subtask, for messages.
     """
@@ -80,6 +94,7 @@ class PlanningProblem:
     goal_relatives: tuple[PoseConstraint, ...] = ()
     joint_goal: Mapping[str, float] | None = None
     is_valid: Callable[[FloatArray], bool] | None = None
+    contacts: Callable[[FloatArray], Sequence[Contact]] | None = None
     workspace: tuple[FloatArray, FloatArray] | None = None
     name: str = ""
 
@@ -89,17 +104,18 @@ class PlannerOptions:
     """Options of :func:`plan`.
 
     Attributes:
-        time_limit: budget of the search [s].
-        seed: seeds numpy's generator, and OMPL's on the first plan of a process.
+        time_limit: safety net on the search [s]: it stops a search that its iteration
+            budget did not (the result says so). Work is bounded by the counts below.
+        seed: seeds numpy's generator and OMPL's, for this plan alone.
         goal_samples: goal configurations planned to (a goal set).
         goal_attempts: seeds projected at most to find them.
-        goal_sigma: Gaussian noise [rad] of the goal seeds about the start.
-        searches_after_gaps: searches run again, within ``time_limit``, when a found path
-            cannot be densified or timed (the search checks its edges every ``delta``; the
-            densification and the timed samples are finer and may collide where it did not).
+        goal_sigma: standard deviation [rad] of the wide goal seeds about the start.
         goal_restarts: random restarts of one goal seed's projection; few, since the next
-            seed is itself a fresh random start (a stalled seed costs ~30 iterations a
-            restart).
+            seed is itself a fresh start.
+        search_iterations: RRTConnect iterations of one search at most (its budget).
+        searches_after_gaps: searches run again when a found path cannot be densified or
+            timed (the search checks its edges every ``delta``; the densification and the
+            timed samples are finer and may collide where it did not).
         delta: step of OMPL's discrete geodesic, also the edge check resolution [rad, m].
         range: longest tree extension of RRTConnect in ambient units (0 = OMPL's default,
             a fifth of the space's extent).
@@ -116,18 +132,20 @@ class PlannerOptions:
         gridpoints: toppra grid points (``None`` = automatic).
         base_velocity: base limits (linear [m/s], angular [rad/s]).
         base_acceleration: base limits (linear [m/s²], angular [rad/s²]).
-        space: the constrained state space (``projected`` = ours; the others are for
-            comparison: ``newton`` = OMPL's projection on one stacked constraint,
-            ``tangent_bundle`` / ``atlas`` = the path stack as equations at the targets).
+        space: the constrained state space: ``auto`` (tight path stacks as equations in the
+            tangent bundle, others projected), ``projected`` (ours), or for comparison
+            ``newton`` (OMPL's projection on one stacked constraint), ``tangent_bundle`` /
+            ``atlas`` (the path stack as equations at its start values).
         ordering: ``sorted`` (the paper's) or ``single_level`` (ablation: one level, reversed).
     """
 
-    time_limit: float = 5.0
+    time_limit: float = 30.0
     seed: int = 0
     goal_samples: int = 4
-    goal_attempts: int = 40
+    goal_attempts: int = 120
     goal_sigma: float = 0.5
     goal_restarts: int = 1
+    search_iterations: int = 20_000
     searches_after_gaps: int = 2
     delta: float = 0.05
     range: float = 0.0
@@ -144,7 +162,7 @@ class PlannerOptions:
     gridpoints: int | None = None
     base_velocity: tuple[float, float] = (0.25, 0.5)
     base_acceleration: tuple[float, float] = (0.5, 1.0)
-    space: SpaceKind = "projected"
+    space: PlannerSpace = "auto"
     ordering: Ordering = "sorted"
 
 
@@ -153,11 +171,14 @@ class PlanStats:
     """Where the time went and what the plan looks like.
 
     Attributes:
-        seconds_total, seconds_goals, seconds_search, seconds_smoothing, seconds_timing:
-            wall time [s] (timing includes the sample checks and refinements).
+        seconds_total, seconds_goals, seconds_search, seconds_densification, seconds_timing:
+            wall time [s] of the whole plan and of its steps (densification includes
+            shortcutting; timing includes the sample checks and refinements).
         tree_states: vertices of the search trees.
+        search_iterations: RRTConnect iterations over the searches.
         projections: projections onto the path stack during the search.
         goals: goal configurations sampled.
+        goal_attempts: goal seeds projected.
         search_waypoints: waypoints of the search's path.
         waypoints: final waypoints.
         path_length: Euclidean length of the final waypoints in ambient coordinates.
@@ -166,16 +187,19 @@ class PlanStats:
         samples_checked: trajectory samples checked.
         refinements: refinement rounds after failed sample checks.
         duration: trajectory duration [s].
+        space: the constrained state space searched.
     """
 
     seconds_total: float = 0.0
     seconds_goals: float = 0.0
     seconds_search: float = 0.0
-    seconds_smoothing: float = 0.0
+    seconds_densification: float = 0.0
     seconds_timing: float = 0.0
     tree_states: int = 0
+    search_iterations: int = 0
     projections: int = 0
     goals: int = 0
+    goal_attempts: int = 0
     search_waypoints: int = 0
     waypoints: int = 0
     path_length: float = 0.0
@@ -184,6 +208,7 @@ class PlanStats:
     samples_checked: int = 0
     refinements: int = 0
     duration: float = 0.0
+    space: str = ""
 
 
 @dataclass(frozen=True)
@@ -197,6 +222,7 @@ class PlanResult:
         stats: timings and sizes.
         message: what went wrong, for people.
         detail: machine-readable particulars (violations, failed levels, tree sizes).
+        hint: what the user could change, when the planner can tell.
     """
 
     status: Status
@@ -205,6 +231,7 @@ class PlanResult:
     stats: PlanStats
     message: str | None = None
     detail: dict[str, Any] = field(default_factory=dict)
+    hint: str | None = None
 
     @property
     def ok(self) -> bool:
@@ -212,168 +239,57 @@ class PlanResult:
         return self.status == "ok"
 
 
-class _BoundProjector(Projector):
-    """A :class:`Projector` that binds each level once per subtask, not once per call."""
-
-    def __init__(
-        self,
-        robot: Robot,
-        active: Sequence[str],
-        *,
-        floating_base: bool,
-        options: ProjectionOptions,
-    ) -> None:
-        super().__init__(robot, active, floating_base=floating_base, options=options)
-        self._bound: dict[int, tuple[Level, list[BoundConstraint]]] = {}
-
-    def _bind_level(self, level: Level) -> list[BoundConstraint]:
-        hit = self._bound.get(id(level))
-        if hit is None or hit[0] is not level:
-            hit = (level, super()._bind_level(level))
-            self._bound[id(level)] = hit
-        return hit[1]
+# --------------------------------------------------------------------------- the subtask
 
 
-class _Stack:
-    """A sorted stack bound to a projector: projection, violations, satisfaction."""
+@dataclass
+class _Subtask:
+    """A problem bound to its ambient space and stacks: what every step works with."""
 
-    def __init__(
-        self,
-        projector: Projector,
-        globals_: Sequence[PoseConstraint],
-        relatives: Sequence[PoseConstraint],
-        ordering: Ordering,
-    ) -> None:
-        self.projector = projector
-        self.kin = projector.kin
-        self.globals_ = tuple(globals_)
-        self.relatives = tuple(relatives)
-        self.constraints = (*self.globals_, *self.relatives)
-        self.bound = [BoundConstraint(projector.robot, c) for c in self.constraints]
-        self.ordering = ordering
-        self._single: list[Level] = [list(reversed(self.constraints))]
-        self.rows = sum(b.rows for b in self.bound)
+    problem: PlanningProblem
+    options: PlannerOptions
+    space: AmbientSpace
+    rng: np.random.Generator
+    began: float
+    checked: BoundStack  # the whole path stack, as written
+    sampled: BoundStack  # the path constraints the moving coordinates change, as written
+    kind: SpaceKind = "projected"
+    path: BoundStack | None = None  # what the search holds (equations in an equality space)
+    start: FloatArray = field(default_factory=lambda: np.zeros(0))  # ambient, maybe projected
+    start_projected: bool = False
+    detail: dict[str, Any] = field(default_factory=dict)
+    allowance: tuple[float, float] = (0.0, 0.0)
+    at_start: tuple[float, float] = (0.0, 0.0)
+    stats: dict[str, Any] = field(default_factory=dict)
 
-    def project(self, q: FloatArray, rng: np.random.Generator) -> ProjectionResult:
-        if not self.constraints:
-            return ProjectionResult(q.copy(), True, 0, 0, None, 0.0, None)
-        if self.ordering == "single_level":
-            return self.projector.solve(q, self._single, rng)
-        return self.projector.project(q, self.globals_, self.relatives, rng)
+    @property
+    def tolerance(self) -> tuple[float, float]:
+        projection = self.options.projection
+        return projection.position_tolerance, projection.orientation_tolerance
 
-    def violations(self, q: FloatArray) -> list[tuple[str, float, float]]:
-        """Per constraint: (name, position violation [m], orientation violation [rad])."""
-        self.kin.update(q)
-        out = []
-        for bound in self.bound:
-            e = bound.evaluate(self.kin, jacobian=False)
-            out.append((bound.name, e.position_violation, e.orientation_violation))
-        return out
+    @property
+    def equality(self) -> bool:
+        return self.kind in ("tangent_bundle", "atlas")
 
-    def worst(self, q: FloatArray) -> tuple[float, float]:
-        """Largest (position [m], orientation [rad]) violation at ``q``."""
-        items = self.violations(q)
-        return max((p for _, p, _ in items), default=0.0), max(
-            (o for _, _, o in items), default=0.0
+    def valid_q(self, q: FloatArray) -> bool:
+        return self.problem.is_valid is None or bool(self.problem.is_valid(q))
+
+    def result(
+        self, status: Status, message: str | None, hint: str | None = None, **detail: Any
+    ) -> PlanResult:
+        """A failure (or, with ``status`` ok, nothing planned) with the stats so far."""
+        stats = PlanStats(
+            seconds_total=time.perf_counter() - self.began, space=self.kind, **self.stats
         )
-
-    def worst_many(self, qs: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """Largest position [m] and orientation [rad] violation at each of ``qs`` (N × nq)."""
-        n = len(qs)
-        position, orientation = np.zeros(n), np.zeros(n)
-        if not self.bound:
-            return position, orientation
-        ids = [f for b in self.bound for f in (b.frame_id, b.base_id) if f is not None]
-        placements = self.kin.placements(qs, ids)
-        for bound in self.bound:
-            p, o = bound.violations_many(placements, n)
-            np.maximum(position, p, out=position)
-            np.maximum(orientation, o, out=orientation)
-        return position, orientation
-
-    def satisfied(self, q: FloatArray, tolerance: tuple[float, float]) -> bool:
-        position, orientation = self.worst(q)
-        return position <= tolerance[0] and orientation <= tolerance[1]
-
-    def residual(self, q: FloatArray, equality: bool = False) -> FloatArray:
-        """Stacked residuals (distance outside), or with ``equality`` the coordinates."""
-        self.kin.update(q)
-        if not self.bound:
-            return np.zeros(1)
-        evaluations = [b.evaluate(self.kin, jacobian=False) for b in self.bound]
-        return np.concatenate([e.coordinates if equality else e.residual for e in evaluations])
-
-    def residual_jacobian(
-        self, q: FloatArray, space: AmbientSpace, x: FloatArray, equality: bool = False
-    ) -> FloatArray:
-        """``∂residual/∂x`` (rows × ambient dimension); with ``equality`` ``∂coordinates/∂x``."""
-        self.kin.update_jacobians(q)
-        rows = []
-        for bound in self.bound:
-            e = bound.evaluate(self.kin)
-            assert e.jacobian is not None
-            rows.append(
-                e.jacobian if equality else bound.residual_derivative(e.coordinates) @ e.jacobian
-            )
-        if not rows:
-            return np.zeros((1, space.dimension))
-        full = np.vstack(rows)[:, space.velocity_columns]
-        out: FloatArray = full @ space.ambient_jacobian(x)
-        return out
-
-
-def _affected(
-    robot: Robot, constraints: Sequence[PoseConstraint], space: AmbientSpace
-) -> tuple[PoseConstraint, ...]:
-    """The constraints that the moving coordinates can change (the others are constant)."""
-    kin = Kinematics(robot)
-    kin.update_jacobians(space.start)
-    out = []
-    for constraint in constraints:
-        evaluation = BoundConstraint(robot, constraint).evaluate(kin)
-        assert evaluation.jacobian is not None
-        if np.any(evaluation.jacobian[:, space.velocity_columns] != 0.0):
-            out.append(constraint)
-    return tuple(out)
-
-
-def _as_equality(constraint: PoseConstraint) -> PoseConstraint:
-    """``constraint`` with its volume shrunk to the target (an equation on the bounded rows)."""
-    position = None if constraint.position is None else PositionVolume.of_sphere(0.0)
-    orientation = None
-    if constraint.orientation is not None:
-        tol = np.asarray(constraint.orientation)
-        orientation = np.where(np.isfinite(tol) & (tol < math.pi), 0.0, np.inf)
-    return PoseConstraint(
-        constraint.name, constraint.frame, constraint.base, constraint.target, position, orientation
-    )
-
-
-def _result(
-    status: Status,
-    robot: Robot,
-    began: float,
-    message: str | None,
-    detail: dict[str, Any],
-    **stats: Any,
-) -> PlanResult:
-    return PlanResult(
-        status,
-        None,
-        np.zeros((0, robot.nq)),
-        PlanStats(seconds_total=time.perf_counter() - began, **stats),
-        message,
-        detail,
-    )
-
-
-def _limit_message(robot: Robot, q: FloatArray) -> str | None:
-    joints = robot.joints_of(q)
-    over = np.maximum(robot.lower - joints, joints - robot.upper)
-    k = int(np.argmax(over))
-    if over[k] > 1e-9:
-        return f"joint '{robot.joint_names[k]}' is {over[k]:.3g} rad outside its limits"
-    return None
+        return PlanResult(
+            status,
+            None,
+            np.zeros((0, self.problem.robot.nq)),
+            stats,
+            message,
+            {**self.detail, **detail},
+            hint,
+        )
 
 
 def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> PlanResult:
@@ -384,212 +300,366 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
             problems are reported in the result's status instead.
     """
     options = options or PlannerOptions()
-    began = time.perf_counter()
+    subtask = _bind(problem, options)
+    failure = _check_start(subtask)
+    if failure is not None:
+        return failure
+    goals = _sample_goals(subtask)
+    if isinstance(goals, PlanResult):
+        return goals
+    return _search(subtask, goals)
+
+
+def _bind(problem: PlanningProblem, options: PlannerOptions) -> _Subtask:
     robot = problem.robot
-    ompl_bridge.seed_once(options.seed)
-    rng = np.random.default_rng(options.seed)
+    began = time.perf_counter()
     space = AmbientSpace(
         robot, problem.start, problem.joints, problem.floating_base, problem.workspace
     )
-    user_valid = problem.is_valid
-    is_valid_q: Callable[[FloatArray], bool] = (
-        (lambda q: bool(user_valid(q))) if user_valid is not None else (lambda q: True)
-    )
-    tolerance = (
-        options.projection.position_tolerance,
-        options.projection.orientation_tolerance,
-    )
-    equality = options.space in ("tangent_bundle", "atlas")
-    path_g = _affected(robot, problem.path_globals, space)
-    path_r = _affected(robot, problem.path_relatives, space)
-    if equality:
-        path_g = tuple(_as_equality(c) for c in path_g)
-        path_r = tuple(_as_equality(c) for c in path_r)
-    projector = _BoundProjector(
-        robot, space.joint_names, floating_base=problem.floating_base, options=options.projection
-    )
-    path = _Stack(projector, path_g, path_r, options.ordering)
-    checked = _Stack(projector, problem.path_globals, problem.path_relatives, "sorted")
-    # On the trajectory's samples only the constraints the moving coordinates change can
-    # change; the others keep their value at the start, checked once here.
-    sampled = _Stack(
-        projector,
-        _affected(robot, problem.path_globals, space),
-        _affected(robot, problem.path_relatives, space),
-        "sorted",
+    changing_g = _affected(robot, problem.path_globals, space)
+    changing_r = _affected(robot, problem.path_relatives, space)
+    projection = options.projection
+    return _Subtask(
+        problem=problem,
+        options=options,
+        space=space,
+        rng=np.random.default_rng(options.seed),
+        began=began,
+        checked=BoundStack(space, problem.path_globals, problem.path_relatives, projection),
+        sampled=BoundStack(space, changing_g, changing_r, projection),
     )
 
-    # ---------------------------------------------------------------- 1. the start
-    start = space.start.copy()
-    limits = _limit_message(robot, start)
+
+# --------------------------------------------------------------------------- 1. the start
+
+
+def _check_start(subtask: _Subtask) -> PlanResult | None:
+    """Check the start; project a slightly violating one. ``None`` when the start is fine."""
+    problem, options, space = subtask.problem, subtask.options, subtask.space
+    robot = problem.robot
+    start_q = np.array(space.start)
+    limits = _limit_message(robot, start_q)
     if limits is not None:
-        return _result("start_invalid", robot, began, f"start: {limits}", {"limits": limits})
-    if not space.contains(space.to_x(start)):
-        return _result(
-            "start_invalid",
-            robot,
-            began,
-            "start base position is outside the workspace",
-            {"workspace": True},
+        return subtask.result("start_invalid", f"start: {limits}", limits=limits)
+    x_start = space.to_x(start_q)
+    if not space.contains(x_start):
+        return subtask.result(
+            "start_invalid", "start base position is outside the workspace", workspace=True
         )
-    violations = checked.violations(start)
+    violations = subtask.checked.violations(x_start)
     worst_name, worst_p, worst_o = max(
         violations, key=lambda item: max(item[1], item[2]), default=("", 0.0, 0.0)
     )
-    start_detail: dict[str, Any] = {
-        "start_violations": {n: (p, o) for n, p, o in violations if p > 0 or o > 0}
-    }
-    allowance = (
+    subtask.detail["start_violations"] = {n: (p, o) for n, p, o in violations if p > 0 or o > 0}
+    subtask.allowance = (
         max(options.check_tolerance[0], worst_p),
         max(options.check_tolerance[1], worst_o),
     )
-    if worst_p > tolerance[0] or worst_o > tolerance[1] or (equality and path.rows):
+    tolerance = subtask.tolerance
+    changing = BoundStack(
+        space,
+        subtask.sampled.globals_,
+        subtask.sampled.relatives,
+        options.projection,
+        options.ordering,
+    )
+    if worst_p > tolerance[0] or worst_o > tolerance[1]:
         if worst_p > options.start_tolerance[0] or worst_o > options.start_tolerance[1]:
             amount = f"{worst_p:.3g} m" if worst_p >= worst_o else f"{worst_o:.3g} rad"
-            return _result(
+            return subtask.result(
                 "start_invalid",
-                robot,
-                began,
                 f"start violates path constraint '{worst_name}' by {amount}",
-                {
-                    **start_detail,
-                    "constraint": worst_name,
-                    "position": worst_p,
-                    "orientation": worst_o,
-                },
+                constraint=worst_name,
+                position=worst_p,
+                orientation=worst_o,
             )
-        projected = path.project(start, rng)
+        projected = changing.project(x_start, subtask.rng)
         if not projected.success:
-            return _result(
+            return subtask.result(
                 "start_invalid",
-                robot,
-                began,
                 f"start cannot be projected onto the path stack: {projected.reason}",
-                start_detail,
             )
-        start_detail["start_projected"] = float(
-            np.max(np.abs(space.to_x(projected.q) - space.to_x(start)))
-        )
-        start = projected.q
-    if not is_valid_q(space.start):
-        return _result("start_invalid", robot, began, "start is in collision", start_detail)
-
-    # ---------------------------------------------------------------- 2. goals
-    joint_goal = {robot.q_index(n): float(v) for n, v in (problem.joint_goal or {}).items()}
-    goal_g = problem.goal_globals
-    goal_r = problem.goal_relatives
-    if equality:
-        names = {c.name for c in problem.path_globals + problem.path_relatives}
-        goal_g = tuple(_as_equality(c) if c.name in names else c for c in goal_g)
-        goal_r = tuple(_as_equality(c) if c.name in names else c for c in goal_r)
-    goal_joints = tuple(n for n in space.joint_names if robot.q_index(n) not in joint_goal)
-    goal_projector = _BoundProjector(
-        robot,
-        goal_joints,
-        floating_base=problem.floating_base,
-        options=replace(options.projection, max_restarts=options.goal_restarts),
-    )
-    goal_stack = _Stack(goal_projector, goal_g, goal_r, options.ordering)
-    trivial = goal_stack.satisfied(start, tolerance) and all(
-        abs(start[i] - v) <= 1e-9 for i, v in joint_goal.items()
-    )
-    if trivial:
-        return _finish(
-            problem,
-            options,
+        subtask.detail["start_projected"] = float(np.max(np.abs(projected.x - x_start)))
+        subtask.start_projected = True
+        x_start = projected.x
+    if not subtask.valid_q(start_q):
+        message, hint, pairs = _collision_report(subtask, start_q, "start")
+        return subtask.result("start_invalid", message, hint, collisions=pairs)
+    subtask.start = x_start
+    subtask.at_start = subtask.checked.worst(x_start)
+    kind = _space_kind(options.space, changing)
+    subtask.kind = kind
+    if kind in ("tangent_bundle", "atlas"):
+        at = Kinematics(robot)
+        at.update(space.to_q(x_start))
+        changing = BoundStack(
             space,
-            path,
-            (sampled, checked.worst(start)),
-            [space.to_x(start)],
-            began,
-            start_detail,
-            allowance,
-            rng,
-            {},
+            [_as_equality(c, at) for c in changing.globals_],
+            [_as_equality(c, at) for c in changing.relatives],
+            options.projection,
+            options.ordering,
         )
+    subtask.path = changing
+    return None
 
-    def goal_check(q: FloatArray) -> str | None:
-        if not robot.within_limits(q, 1e-9):
-            return "joint limits"
-        if not space.contains(space.to_x(q)):
+
+def _space_kind(requested: PlannerSpace, path: BoundStack) -> SpaceKind:
+    """The space to search: with no constraint the moving coordinates change, the plain one."""
+    if not path.rows:
+        return "projected"
+    if requested == "auto":
+        return "tangent_bundle" if all(_tight(c) for c in path.constraints) else "projected"
+    return requested
+
+
+def _tight(constraint: PoseConstraint) -> bool:
+    """Whether ``constraint`` bounds its frame so closely that "stay as at the start" (on the
+    axes it bounds) is a sound way to plan it: the start satisfies it, so do all states that
+    keep the start's values."""
+    volume = constraint.position
+    if volume is not None:
+        if volume.kind == "sphere":
+            assert volume.radius is not None
+            if volume.radius > EQUALITY_POSITION:
+                return False
+        elif volume.kind == "box":
+            assert volume.box is not None
+            if max(volume.box) > 2 * EQUALITY_POSITION:
+                return False
+        else:
+            return False
+    if constraint.orientation is not None:
+        tolerance = np.asarray(constraint.orientation)
+        bounded = tolerance[np.isfinite(tolerance) & (tolerance < math.pi)]
+        if np.any(bounded > EQUALITY_ORIENTATION):
+            return False
+    return volume is not None or constraint.orientation is not None
+
+
+def _as_equality(constraint: PoseConstraint, kin: Kinematics) -> PoseConstraint:
+    """``constraint`` as the equation "stay as at ``kin``'s state" on the rows it bounds: its
+    target moved to the frame's pose there, its volume shrunk to that point."""
+    bound = _relative_pose(constraint, kin)
+    position = None if constraint.position is None else PositionVolume.of_sphere(0.0)
+    orientation = None
+    if constraint.orientation is not None:
+        tol = np.asarray(constraint.orientation)
+        orientation = np.where(np.isfinite(tol) & (tol < math.pi), 0.0, np.inf)
+    return PoseConstraint(
+        constraint.name, constraint.frame, constraint.base, bound, position, orientation
+    )
+
+
+def _relative_pose(constraint: PoseConstraint, kin: Kinematics) -> FloatArray:
+    """``T_i_j`` of ``constraint``'s frames at ``kin``'s state (4 × 4)."""
+
+    def world(link: str | None, offset: FloatArray) -> FloatArray:
+        if link is None:
+            return np.asarray(offset)
+        pose: FloatArray = kin.pose(link) @ offset
+        return pose
+
+    base = world(constraint.base.link, constraint.base.offset)
+    frame = world(constraint.frame.link, constraint.frame.offset)
+    relative: FloatArray = np.linalg.inv(base) @ frame
+    return relative
+
+
+def _collision_report(
+    subtask: _Subtask, q: FloatArray, what: str
+) -> tuple[str, str | None, list[tuple[str, str, float]]]:
+    """``what is in collision: a–b 4.8 cm, ...``, a hint with the ACM line that would allow
+    the pairs, and the pairs."""
+    contacts = subtask.problem.contacts
+    if contacts is None:
+        return f"{what} is in collision", None, []
+    found = list(contacts(q))
+    if not found:
+        return f"{what} is in collision", None, []
+    pairs = [(c.a, c.b, c.depth) for c in found]
+    listed = ", ".join(f"{a}–{b} {depth * 100:.1f} cm" for a, b, depth in pairs[:6])
+    more = f" and {len(pairs) - 6} more" if len(pairs) > 6 else ""
+    allow = ", ".join(f"[{a}, {b}]" for a, b, _ in pairs[:6])
+    hint = (
+        f"if these contacts are meant (a model that overlaps there, a grasp), allow them in "
+        f"the subtask: `acm: {{allow: [{allow}]}}`"
+    )
+    return f"{what} is in collision: {listed}{more}", hint, pairs
+
+
+# --------------------------------------------------------------------------- 2. the goals
+
+
+def _sample_goals(subtask: _Subtask) -> list[FloatArray] | PlanResult:
+    """Goal points (nearest the start first), the start itself when it already satisfies the
+    goal, or a failure that says what blocked the goals."""
+    problem, options, space = subtask.problem, subtask.options, subtask.space
+    robot = problem.robot
+    path = subtask.path
+    assert path is not None
+    joint_goal = {
+        space.offset + int(np.flatnonzero(space.joint_q == robot.q_index(n))[0]): float(v)
+        for n, v in (problem.joint_goal or {}).items()
+    }
+    goal_g, goal_r = problem.goal_globals, problem.goal_relatives
+    if subtask.equality:
+        equations = {c.name: c for c in path.constraints}
+        goal_g = tuple(equations.get(c.name, c) for c in goal_g)
+        goal_r = tuple(equations.get(c.name, c) for c in goal_r)
+    lower, upper = np.array(space.lower), np.array(space.upper)
+    for column, value in joint_goal.items():  # the projection holds a joint goal's joints
+        lower[column] = upper[column] = value
+    goal_stack = BoundStack(
+        space,
+        goal_g,
+        goal_r,
+        replace(options.projection, max_restarts=options.goal_restarts),
+        options.ordering,
+        bounds=(lower, upper),
+    )
+    x_start = subtask.start
+    tolerance = subtask.tolerance
+    if goal_stack.satisfied(x_start, tolerance) and all(
+        abs(x_start[c] - v) <= 1e-9 for c, v in joint_goal.items()
+    ):
+        return [x_start]
+
+    def check(x: FloatArray) -> str | None:
+        if not space.contains(x):
             return "workspace"
-        if not checked.satisfied(q, tolerance):
+        if not subtask.checked.satisfied(x, tolerance):
             return "path stack"
-        if not is_valid_q(q):
+        if not subtask.valid_q(space.to_q(x)):
             return "collision"
         return None
 
+    def pairs(x: FloatArray) -> list[tuple[str, str]]:
+        contacts = problem.contacts
+        return [] if contacts is None else [(c.a, c.b) for c in contacts(space.to_q(x))]
+
+    columns = np.array(
+        [c for c in range(space.offset, space.dimension) if c not in joint_goal], dtype=np.int64
+    )
     sampling = sample_goals(
         space,
         goal_stack.project,
-        goal_check,
-        rng,
+        check,
+        subtask.rng,
         samples=options.goal_samples,
         attempts=options.goal_attempts,
         sigma=options.goal_sigma,
-        seed_joints=np.array([robot.q_index(n) for n in goal_joints], dtype=np.int64),
+        seed_columns=columns,
         joint_goal=joint_goal,
+        level_violations=goal_stack.level_violations,
+        colliding_pairs=pairs,
     )
-    level_names = [c.name for c in (*goal_g, *goal_r)]
-    if not sampling.goals:
-        failed = {level_names[k]: n for k, n in sampling.failed_levels.items()}
-        return _result(
-            "no_goal",
-            robot,
-            began,
-            f"no goal configuration found in {sampling.attempts} attempts"
-            + (f"; last: {sampling.last_reason}" if sampling.last_reason else ""),
-            {
-                **start_detail,
-                "attempts": sampling.attempts,
-                "failures": sampling.failures,
-                "failed_levels": failed,
-                "last_reason": sampling.last_reason,
-            },
-            seconds_goals=sampling.seconds,
-        )
+    subtask.stats.update(
+        seconds_goals=sampling.seconds,
+        goals=len(sampling.goals),
+        goal_attempts=sampling.attempts,
+    )
+    if sampling.goals:
+        return list(sampling.goals)
+    message, hint = _no_goal_message(sampling, goal_stack.level_names)
+    return subtask.result(
+        "no_goal",
+        message,
+        hint,
+        attempts=sampling.attempts,
+        failures=sampling.failures,
+        failed_levels={goal_stack.level_names[k]: n for k, n in sampling.failed_levels.items()},
+        closest={goal_stack.level_names[k]: list(v) for k, v in enumerate(sampling.closest)},
+        collisions={f"{a}–{b}": n for (a, b), n in sampling.pairs.items()},
+        last_reason=sampling.last_reason,
+    )
 
-    # ---------------------------------------------------------------- 3. search
-    x_start = space.to_x(start)
-    x_goals = [space.to_x(g) for g in sampling.goals]
+
+def _no_goal_message(sampling: GoalSampling, names: Sequence[str]) -> tuple[str, str | None]:
+    """What blocked the goals: the closest approach per level, the pairs hit most often."""
+    parts = [f"no goal configuration found in {sampling.attempts} attempts"]
+    failed = sum(sampling.failed_levels.values())
+    if failed:
+        approach = ", ".join(
+            f"'{names[k]}' {p:.3g} m / {o:.3g} rad"
+            for k, (p, o) in enumerate(sampling.closest)
+            if p > 0 or o > 0
+        )
+        parts.append(f"{failed} projections failed (closest approach: {approach or 'none'})")
+    collided = sampling.failures.get("collision", 0)
+    hint = None
+    if collided:
+        top = Counter(sampling.pairs).most_common(3)
+        listed = ", ".join(f"{a}–{b} ×{n}" for (a, b), n in top)
+        parts.append(f"{collided} solutions collided" + (f" (most often {listed})" if top else ""))
+        if top:
+            allow = ", ".join(f"[{a}, {b}]" for (a, b), _ in top)
+            hint = (
+                "if those contacts are meant, allow them in the subtask "
+                f"(`acm: {{allow: [{allow}]}}`); otherwise move the goal away from them"
+            )
+    others = {
+        k: n
+        for k, n in sampling.failures.items()
+        if k not in ("collision",) and not k.startswith("level ")
+    }
+    if others:
+        parts.append(", ".join(f"{n} {k}" for k, n in sorted(others.items())))
+    message = "; ".join(parts)
+    if sampling.last_reason and failed and not collided:
+        message += f"; last: {sampling.last_reason}"
+    return message, hint
+
+
+# --------------------------------------------------------------------------- 3. the search
+
+
+def _search(subtask: _Subtask, goals: list[FloatArray]) -> PlanResult:
+    """Search from the start to the goal set and finish the path; search again (a bounded
+    number of times) when a found path cannot be finished."""
+    options, space = subtask.options, subtask.space
+    path = subtask.path
+    assert path is not None
+    x_start = subtask.start
+    if len(goals) == 1 and goals[0] is x_start:  # the start satisfies the goal
+        head = [space.to_x(space.start)] if subtask.start_projected else []
+        return _finished(subtask, [*head, x_start], 0)
     counter = [0]
     last: list[FloatArray] = [x_start]
+    tolerance = subtask.tolerance
+    kind = subtask.kind
+    equality = subtask.equality
 
     def project_x(x: FloatArray) -> bool:
         counter[0] += 1
-        result = path.project(space.to_q(x), rng)
+        result = path.project(x, subtask.rng)
         if not result.success:
             return False
-        y = space.to_x(result.q)
-        if not space.contains(y):
-            return False
-        x[:] = y
-        last[0] = y
+        x[:] = result.x
+        last[0] = result.x
         return True
 
     def valid_x(x: FloatArray) -> bool:
         if not space.contains(x):
             return False
-        q = space.to_q(x)
         if (
-            space_kind == "projected"
+            kind == "projected"
             and not np.array_equal(x, last[0])
-            and not path.satisfied(q, tolerance)
+            and not path.satisfied(x, tolerance)
         ):
             return False
-        return is_valid_q(q)
+        return subtask.valid_q(space.to_q(x))
 
-    def function(x: FloatArray) -> FloatArray:
-        return path.residual(space.to_q(x), equality)
+    def function(x: FloatArray, out: FloatArray) -> None:
+        path.residual_into(x, out, equality)
 
-    def jacobian(x: FloatArray) -> FloatArray:
-        return path.residual_jacobian(space.to_q(x), space, x, equality)
+    def jacobian(x: FloatArray, out: FloatArray) -> None:
+        path.jacobian_into(x, out, equality)
 
-    # with no constraint the moving joints can change, every space is the plain one
-    space_kind: SpaceKind = options.space if path.rows else "projected"
-    searched = 0.0  # [s] over the searches
+    searched = 0.0
+    iterations = 0
+    tree_states = 0
     result: PlanResult | None = None
-    for _ in range(1 + options.searches_after_gaps):
+    for attempt in range(1 + options.searches_after_gaps):
         remaining = options.time_limit - searched
         if result is not None and remaining <= 0.0:
             break
@@ -598,71 +668,54 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
                 space.lower,
                 space.upper,
                 x_start,
-                x_goals,
+                goals,
                 function=function,
                 codimension=path.rows,
                 is_valid=valid_x,
                 options=ompl_bridge.SearchOptions(
+                    iterations=options.search_iterations,
                     time_limit=remaining,
+                    seed=options.seed * 1_000_003 + attempt,
                     delta=options.delta,
                     range=options.range,
-                    space=space_kind,
+                    space=kind,
                     intermediate_states=options.intermediate_states,
                 ),
                 project=project_x,
-                jacobian=None if space_kind == "projected" else jacobian,
+                jacobian=None if kind == "projected" else jacobian,
             )
         except ValueError as error:  # e.g. more equations than coordinates for OMPL's spaces
-            return _result(
-                "failed",
-                robot,
-                began,
-                f"search not possible: {error}",
-                start_detail,
-                seconds_goals=sampling.seconds,
-            )
+            return subtask.result("failed", f"search not possible: {error}")
         searched += found.seconds
-        search_stats = {
-            "seconds_goals": sampling.seconds,
-            "seconds_search": searched,
-            "tree_states": found.tree_states,
-            "projections": counter[0],
-            "goals": len(sampling.goals),
-        }
+        iterations += found.iterations
+        tree_states = found.tree_states
+        subtask.stats.update(
+            seconds_search=searched,
+            tree_states=tree_states,
+            search_iterations=iterations,
+            projections=counter[0],
+        )
         if not found.solved:
             if result is not None:
                 break  # keep the earlier, more telling failure
-            timed_out = found.seconds >= remaining * 0.99 or "imeout" in found.status
-            return _result(
-                "timeout" if timed_out else "failed",
-                robot,
-                began,
-                f"no path found in {found.seconds:.3g} s ({found.status}; "
-                f"{found.tree_states} tree states, {len(sampling.goals)} goals)",
-                {
-                    **start_detail,
-                    "ompl_status": found.status,
-                    "tree_states": found.tree_states,
-                    "goals": len(sampling.goals),
-                },
-                **search_stats,
+            stopped = (
+                f"its time limit of {options.time_limit:.3g} s (the safety net) fired"
+                if found.timed_out
+                else f"its budget of {options.search_iterations} iterations ran out"
+            )
+            return subtask.result(
+                "timeout",
+                f"no path found in {found.seconds:.3g} s: {stopped} ({found.status}; "
+                f"{found.tree_states} tree states, {len(goals)} goals)",
+                ompl_status=found.status,
+                tree_states=found.tree_states,
+                goals=len(goals),
+                time_limit_fired=found.timed_out,
             )
         points = list(found.path)
-        if start_detail.get("start_projected") is not None:
+        if subtask.start_projected:
             points.insert(0, space.to_x(space.start))
-        result = _finish(
-            problem,
-            options,
-            space,
-            path,
-            (sampled, checked.worst(space.to_q(points[0]))),
-            points,
-            began,
-            start_detail,
-            allowance,
-            rng,
-            search_stats,
-        )
+        result = _finished(subtask, points, len(found.path))
         if result.status == "ok":
             return result
         # The search checks its edges every `delta`: the finer densification, or the timed
@@ -672,179 +725,88 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
     return result
 
 
-def _finish(
-    problem: PlanningProblem,
-    options: PlannerOptions,
-    space: AmbientSpace,
-    path: _Stack,
-    sampled: tuple[_Stack, tuple[float, float]],
-    points: list[FloatArray],
-    began: float,
-    detail: dict[str, Any],
-    allowance: tuple[float, float],
-    rng: np.random.Generator,
-    stats: dict[str, Any],
-) -> PlanResult:
-    """Shortcut, interpolate, time, check and refine ``points`` (ambient coordinates).
+# --------------------------------------------------------------------------- 4. finish
 
-    Every sample is checked for collisions and against ``sampled``: the path constraints
-    the moving coordinates can change, and the worst violation of the whole path stack at
-    the start (the rest keep that value along the whole trajectory)."""
-    changing, at_start = sampled
-    robot = problem.robot
-    user_valid = problem.is_valid
-    scales = space.scales(options.resolution, options.base_resolution)
+
+def _finished(subtask: _Subtask, points: list[FloatArray], search_waypoints: int) -> PlanResult:
+    """The planned result of finishing ``points``, or why they could not be finished."""
+    options, space, path = subtask.options, subtask.space, subtask.path
+    assert path is not None
 
     def project(x: FloatArray) -> FloatArray | None:
-        result = path.project(space.to_q(x), rng)
-        if not result.success:
-            return None
-        y = space.to_x(result.q)
-        return y if space.contains(y) else None
+        result = path.project(x, subtask.rng)
+        return result.x if result.success and space.contains(result.x) else None
 
-    def valid(x: FloatArray) -> bool:
-        return user_valid is None or bool(user_valid(space.to_q(x)))
-
-    smoothing_began = time.perf_counter()
-    search_waypoints = len(points)
-    fixed_head = points[:1] if detail.get("start_projected") is not None else []
-    body = points[len(fixed_head) :]
-    # Shortcuts are checked at the search's coarse step; where the densification finds a
-    # collision inside one, they are made again at its resolution (then, failing that, the
-    # search's own path is densified).
-    steps = (options.delta / options.resolution, 1.0) if options.shortcut_attempts > 0 else ()
-    dense = None
-    for step in steps if len(body) > 2 else ():
-        shortened, _ = shortcut(
-            body, project, valid, scales, step=step, max_attempts=options.shortcut_attempts
-        )
-        dense = densify([*fixed_head, *shortened], project, valid, scales)
-        if dense.success:
-            break
-    if dense is None or not dense.success:
-        dense = densify(points, project, valid, scales)
-    stats = {**stats, "search_waypoints": search_waypoints}
-    stats["seconds_smoothing"] = time.perf_counter() - smoothing_began
-    if not dense.success:
-        return _result(
-            "failed",
-            robot,
-            began,
-            f"interpolation could not keep the path stack on segment {dense.failed_segment}",
-            {**detail, "failed_segment": dense.failed_segment},
-            **stats,
-        )
-    waypoints = list(dense.points)
-
-    timing_began = time.perf_counter()
-    velocity = np.empty(space.dimension)
-    acceleration = np.empty(space.dimension)
-    if space.offset:
-        velocity[:3], velocity[3:6] = options.base_velocity[0], options.base_velocity[1]
-        acceleration[:3] = options.base_acceleration[0]
-        acceleration[3:6] = options.base_acceleration[1]
-    joint_index = space.joint_q - BASE_NQ
-    velocity[space.offset :] = robot.velocity_limit[joint_index]
-    acceleration[space.offset :] = robot.acceleration_limit[joint_index]
-    refinements = 0
-    samples_checked = 0
-    worst_p = worst_o = 0.0
-    failure: str | None = None
-    while True:
-        try:
-            timed = parameterize(
-                np.asarray(waypoints),
-                velocity,
-                acceleration,
-                rate=options.controller_rate,
-                method=options.timing,
-                gridpoints=options.gridpoints,
-            )
-        except (RuntimeError, ValueError) as error:
-            failure = f"time parameterisation failed: {error}"
-            break
-        xs = np.clip(timed.x, space.lower, space.upper)
-        qs = np.array([space.to_q(x) for x in xs])
-        positions, orientations = changing.worst_many(qs)
-        worst_p = max(at_start[0], float(positions.max(initial=0.0)))
-        worst_o = max(at_start[1], float(orientations.max(initial=0.0)))
-        collides = np.array([user_valid is not None and not user_valid(q) for q in qs], bool)
-        violated = (positions > allowance[0]) | (orientations > allowance[1]) | collides
-        bad = np.flatnonzero(violated).tolist()
-        collision = int(np.argmax(collides)) if collides.any() else None
-        samples_checked += len(xs)
-        if not bad:
-            failure = None
-            break
-        failure = (
-            f"{len(bad)} of {len(xs)} trajectory samples violate the path stack or collide "
-            f"(worst {worst_p:.3g} m / {worst_o:.3g} rad"
-            + (
-                f", first collision at {timed.times[collision]:.3f} s"
-                if collision is not None
-                else ""
-            )
-            + ")"
-        )
-        if refinements >= options.max_refinements:
-            break
-        refinements += 1
-        refined = _refine(waypoints, xs[bad], project, valid, scales, 0.5**refinements)
-        if refined is None:
-            break
-        waypoints = refined
-    stats.update(
-        seconds_timing=time.perf_counter() - timing_began,
-        waypoints=len(waypoints),
-        path_length=path_length(waypoints),
-        worst_position_violation=worst_p,
-        worst_orientation_violation=worst_o,
-        samples_checked=samples_checked,
-        refinements=refinements,
+    done: Finished = finish(
+        points,
+        space=space,
+        project=project,
+        is_valid=subtask.problem.is_valid,
+        sampled=subtask.sampled,
+        at_start=subtask.at_start,
+        allowance=subtask.allowance,
+        keep_first=subtask.start_projected,
+        options=FinishOptions(
+            delta=options.delta,
+            resolution=options.resolution,
+            base_resolution=options.base_resolution,
+            shortcut_attempts=options.shortcut_attempts,
+            controller_rate=options.controller_rate,
+            max_refinements=options.max_refinements,
+            timing=options.timing,
+            gridpoints=options.gridpoints,
+            base_velocity=options.base_velocity,
+            base_acceleration=options.base_acceleration,
+        ),
     )
-    if failure is not None:
-        return _result("failed", robot, began, failure, detail, **stats)
-    q_samples = qs
-    v_samples = np.array([space.velocity(x, xd) for x, xd in zip(xs, timed.xdot, strict=True)])
-    trajectory = Trajectory(timed.times, q_samples, v_samples, robot.joint_names)
-    q_waypoints = np.array([space.to_q(x) for x in waypoints])
-    stats["duration"] = trajectory.duration
-    return PlanResult(
-        "ok",
-        trajectory,
-        q_waypoints,
-        PlanStats(seconds_total=time.perf_counter() - began, **stats),
-        None,
-        detail,
+    subtask.stats.update(
+        seconds_densification=subtask.stats.get("seconds_densification", 0.0)
+        + done.seconds_densification,
+        seconds_timing=subtask.stats.get("seconds_timing", 0.0) + done.seconds_timing,
+        search_waypoints=search_waypoints,
+        waypoints=len(done.waypoints),
+        path_length=done.path_length,
+        worst_position_violation=done.worst_position,
+        worst_orientation_violation=done.worst_orientation,
+        samples_checked=subtask.stats.get("samples_checked", 0) + done.samples_checked,
+        refinements=done.refinements,
     )
+    if done.failure is not None or done.trajectory is None:
+        detail: dict[str, Any] = {}
+        if done.failed_segment is not None:
+            detail["failed_segment"] = done.failed_segment
+        return subtask.result("failed", done.failure, None, **detail)
+    subtask.stats["duration"] = done.trajectory.duration
+    stats = PlanStats(
+        seconds_total=time.perf_counter() - subtask.began, space=subtask.kind, **subtask.stats
+    )
+    waypoints = space.to_q_many(np.asarray(done.waypoints))
+    return PlanResult("ok", done.trajectory, waypoints, stats, None, dict(subtask.detail))
 
 
-def _refine(
-    waypoints: list[FloatArray],
-    bad: FloatArray,
-    project: Callable[[FloatArray], FloatArray | None],
-    valid: Callable[[FloatArray], bool],
-    scales: FloatArray,
-    resolution: float,
-) -> list[FloatArray] | None:
-    """Waypoints with the segments next to each failing sample refined to ``resolution``."""
-    array = np.asarray(waypoints)
-    marked: set[int] = set()
-    for x in bad:
-        k = int(np.argmin(np.max(np.abs(array - x) / scales, axis=1)))
-        marked.update(i for i in (k - 1, k) if 0 <= i < len(waypoints) - 1)
-    out = [waypoints[0]]
-    for i in range(len(waypoints) - 1):
-        if i not in marked:
-            out.append(waypoints[i + 1])
-            continue
-        if distance(waypoints[i], waypoints[i + 1], scales) <= resolution:
-            out.append(waypoints[i + 1])
-            continue
-        segment = densify(
-            [waypoints[i], waypoints[i + 1]], project, valid, scales, resolution=resolution
-        )
-        if not segment.success:
-            return None
-        out.extend(segment.points[1:])
-    return out if len(out) > len(waypoints) else None
+# --------------------------------------------------------------------------- helpers
+
+
+def _affected(
+    robot: Robot, constraints: Sequence[PoseConstraint], space: AmbientSpace
+) -> tuple[PoseConstraint, ...]:
+    """The constraints that the moving coordinates can change (the others are constant)."""
+    if not constraints:
+        return ()
+    stack = BoundStack(space, constraints, (), ProjectionOptions())
+    jac = stack.jacobian(space.to_x(space.start), equality=True)
+    out, row = [], 0
+    for constraint, rows in zip(constraints, stack.row_counts, strict=True):
+        if np.any(jac[row : row + rows] != 0.0):
+            out.append(constraint)
+        row += rows
+    return tuple(out)
+
+
+def _limit_message(robot: Robot, q: FloatArray) -> str | None:
+    joints = robot.joints_of(q)
+    over = np.maximum(robot.lower - joints, joints - robot.upper)
+    k = int(np.argmax(over))
+    if over[k] > 1e-9:
+        return f"joint '{robot.joint_names[k]}' is {over[k]:.3g} rad outside its limits"
+    return None

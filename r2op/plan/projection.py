@@ -18,41 +18,44 @@ towards its volume (:class:`~r2op.plan.constraints.BoundConstraint` task errors)
   restarts from its start configuration with Gaussian noise on the active joints (growing
   with each restart). Attempts are compared level by level in priority order, so a failure
   returns the configuration that keeps the most important levels.
-* **Joint limits**: joints that a step would carry past a limit are moved exactly to it and
-  removed from the active set for the rest of that step (the other joints are re-solved for
-  the remaining error); finally the configuration is clamped.
+* **Bounds**: coordinates that a step would carry past a bound (joint limits; the workspace
+  and rotation chart of a floating base) are moved exactly to it and removed from the active
+  set for the rest of that step (the others are re-solved for the remaining error); finally
+  the state is clamped.
 
-Only active velocity coordinates move (a planning group's joints, plus the six free-flyer
-coordinates when the group floats the base). Randomness comes only from the
-``numpy.random.Generator`` passed in. Unsolvable stacks return a failed
-:class:`ProjectionResult` with a reason; nothing raises.
+The solver runs in the compiled kernel (``kernel/projection.hpp``, about 15 µs for a
+three-iteration projection onto an R2 stance) in the ambient coordinates of
+:mod:`r2op.plan.space`: only the active coordinates move (a planning group's joints, plus the
+floating base when the group floats it). Work is bounded by iterations, restarts and kicks,
+never by the clock; randomness comes only from the ``numpy.random.Generator`` passed in.
+Unsolvable stacks return a failed :class:`ProjectionResult` with a reason; nothing raises.
 """
 
 from __future__ import annotations
 
-import time
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
 
-import eigenpy  # type: ignore[import-untyped]
 import numpy as np
 import numpy.typing as npt
-import pinocchio as pin
 
-from r2op.plan.constraints import BoundConstraint, Evaluation, PoseConstraint
-from r2op.robot.kinematics import Kinematics
+from r2op.plan import kernel
+from r2op.plan.constraints import PoseConstraint
 from r2op.robot.model import BASE_NQ, BASE_NV, Robot
 
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int64]
 Level = PoseConstraint | Sequence[PoseConstraint]
+SEED_BOUND = 2**63
+"""Kernel seeds are drawn from the caller's generator in [0, SEED_BOUND)."""
 
 
 @dataclass(frozen=True)
 class ProjectionOptions:
-    """Options of :class:`Projector`.
+    """Options of :class:`Projector` (and of the planner's stacks).
 
     Attributes:
         position_tolerance: slack [m] on the position violation counted as satisfied.
@@ -63,11 +66,11 @@ class ProjectionOptions:
             ``damping`` or conflicting lower levels leak into higher ones.
         margin: where a violated row aims, as a fraction of its half-width inside the bound:
             1 = the volume's centre (the paper's choice), 0 = its boundary.
-        max_step: largest change of one velocity coordinate per iteration [rad or m].
+        max_step: largest change of one coordinate per iteration [rad or m].
         max_position_error: largest position task error followed per iteration [m].
         max_orientation_error: largest orientation task error per iteration [rad].
-        limits: ``saturate`` (joints reaching a limit leave the active set for the step, the
-            others are re-solved) or ``clamp`` (plain clamping after the step).
+        limits: ``saturate`` (coordinates reaching a bound leave the active set for the step,
+            the others are re-solved) or ``clamp`` (plain clamping after the step).
         stall_iterations: iterations without enough progress that count as a stall.
         stall_ratio: progress means the best merit fell below ``stall_ratio`` × its value
             ``stall_iterations`` ago.
@@ -77,8 +80,6 @@ class ProjectionOptions:
         restart_sigma: standard deviation [rad] of the Gaussian perturbation of the active
             joints at the first restart of a stage; restart k uses ``k × restart_sigma``, so
             restarts search further from the seed as they fail.
-        time_limit: wall-time budget of one projection [s], or ``None``. Results are
-            deterministic for a seed unless this budget is what stops the search.
     """
 
     position_tolerance: float = 1e-5
@@ -97,7 +98,6 @@ class ProjectionOptions:
     kick_size: float = 0.2
     max_restarts: int = 8
     restart_sigma: float = 0.5
-    time_limit: float | None = None
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.margin <= 1.0:
@@ -108,6 +108,30 @@ class ProjectionOptions:
             raise ValueError("damping and max_step must be positive")
         if not 0 < self.nullspace_damping <= self.damping:
             raise ValueError("nullspace_damping must be positive and at most damping")
+
+    def to_kernel(self) -> kernel.ProjectionOptions:
+        """The same options as the kernel's struct."""
+        out = kernel.ProjectionOptions()
+        for name in (
+            "position_tolerance",
+            "orientation_tolerance",
+            "max_iterations",
+            "damping",
+            "nullspace_damping",
+            "margin",
+            "max_step",
+            "max_position_error",
+            "max_orientation_error",
+            "stall_iterations",
+            "stall_ratio",
+            "max_kicks",
+            "kick_size",
+            "max_restarts",
+            "restart_sigma",
+        ):
+            setattr(out, name, getattr(self, name))
+        out.saturate = self.limits == "saturate"
+        return out
 
 
 @dataclass(frozen=True)
@@ -135,18 +159,6 @@ class ProjectionResult:
     reason: str | None
 
 
-def _solve_spd(system: FloatArray, rhs: FloatArray) -> FloatArray:
-    """``system⁻¹ rhs`` for a small symmetric positive-definite ``system``.
-
-    Eigen's LLT through eigenpy costs 2–3 µs against 7 µs for ``np.linalg.solve`` at 6 × 6.
-    """
-    if system.shape[0] == 1:  # eigenpy returns 1 × 1 and 1 × n results with odd shapes
-        scalar: FloatArray = rhs / float(system[0, 0])
-        return scalar
-    out: FloatArray = eigenpy.LLT(system).solve(rhs)
-    return out
-
-
 def hierarchical_dls(
     tasks: Sequence[tuple[FloatArray, FloatArray]],
     damping: float,
@@ -169,35 +181,28 @@ def hierarchical_dls(
         ``v`` (n,) and the null-space projectors ``N_k`` *before* each level (``None`` =
         identity), so ``projectors[k]`` keeps levels 0 … k−1 unchanged to first order.
     """
-    v = np.zeros(n)
-    projector: FloatArray | None = None
-    projectors: list[FloatArray | None] = []
-    damping_sq = damping * damping
-    null_sq = (damping * 1e-3 if nullspace_damping is None else nullspace_damping) ** 2
-    last = len(tasks) - 1
-    for k, (jac, err) in enumerate(tasks):
-        projectors.append(projector)
-        projected = jac if projector is None else jac @ projector
-        gram = projected @ projected.T
-        system = gram.copy()
-        system.flat[:: system.shape[0] + 1] += damping_sq
-        rhs = err - jac @ v if k else err
-        v += projected.T @ _solve_spd(system, rhs)
-        if k == last:
-            break
-        gram.flat[:: gram.shape[0] + 1] += null_sq
-        reduction = projected.T @ _solve_spd(gram, projected)
-        projector = np.eye(n) - reduction if projector is None else projector - reduction
-    return v, projectors
+    null = damping * 1e-3 if nullspace_damping is None else nullspace_damping
+    jacobians = [np.asarray(j, dtype=float).reshape(-1, n) for j, _ in tasks]
+    errors = [np.asarray(e, dtype=float).reshape(-1) for _, e in tasks]
+    v, projectors = kernel.hierarchical_dls(jacobians, errors, damping, n, null)
+    return v, [None, *projectors[1:]]
 
 
-@dataclass
-class _Attempt:
-    """A configuration and its evaluations; ``rank`` orders attempts lexicographically."""
+def stages_of(n_globals: int, n_relatives: int) -> list[int]:
+    """The stages of a sorted stack: the globals together, then one relative at a time
+    (each stage is the number of levels it solves)."""
+    stages = [n_globals] if n_globals else []
+    return stages + list(range(n_globals + 1, n_globals + n_relatives + 1))
 
-    q: FloatArray
-    rank: tuple[float, ...]
-    evaluations: list[list[Evaluation]]
+
+def failure_reason(names: Sequence[str], result: kernel.ProjectionResult) -> str:
+    """People's words for a failed kernel projection (``names``: per level, its constraints)."""
+    return (
+        f"level {result.failed_level} ({names[result.failed_level]}) still "
+        f"{result.failed_position:.3g} m / {result.failed_orientation:.3g} rad outside its "
+        f"volume (no progress after {result.iterations} iterations, {result.restarts} restarts; "
+        f"stage with {result.stage_depth} levels)"
+    )
 
 
 class Projector:
@@ -210,6 +215,9 @@ class Projector:
             coordinates).
         floating_base: with joint names, also move the free-flyer base.
         options: solver options.
+
+    Each constraint is bound to the kernel once per projector (a cache keyed by the
+    constraint object), so projecting often onto the same stack converts nothing again.
     """
 
     def __init__(
@@ -222,23 +230,22 @@ class Projector:
     ) -> None:
         self.robot = robot
         self.options = options or ProjectionOptions()
-        self.kin = Kinematics(robot)
         if isinstance(active, np.ndarray):
             mask = np.asarray(active, dtype=bool)
             if mask.shape != (robot.nv,):
                 raise ValueError(f"the active mask must have {robot.nv} entries")
+            if mask[:BASE_NV].any() and not mask[:BASE_NV].all():
+                raise ValueError("the base moves with all six coordinates or none")
         else:
             mask = np.zeros(robot.nv, dtype=bool)
             mask[[robot.v_index(name) for name in active]] = True
             mask[:BASE_NV] = floating_base
         self.active = mask
-        self.columns: IntArray = np.flatnonzero(mask).astype(np.int64)
-        self._jacobian_columns = None if mask.all() else self.columns
-        joint_columns = self.columns[self.columns >= BASE_NV]
-        self._joint_q = joint_columns - BASE_NV + BASE_NQ  # q index of each active joint
-        self._joint_pos = np.flatnonzero(self.columns >= BASE_NV)  # their place in columns
-        self._lower = robot.lower[joint_columns - BASE_NV]
-        self._upper = robot.upper[joint_columns - BASE_NV]
+        self._floating = bool(mask[:BASE_NV].all())
+        self._joint_q: IntArray = np.flatnonzero(mask[BASE_NV:]).astype(np.int64) + BASE_NQ
+        self._tree = kernel.tree(robot)
+        self._kernel_options = self.options.to_kernel()
+        self._bound: dict[int, tuple[PoseConstraint, kernel.Constraint]] = {}
 
     @classmethod
     def for_group(
@@ -251,6 +258,14 @@ class Projector:
             floating_base=robot.group_floats_base(group),
             options=options,
         )
+
+    def bind(self, constraint: PoseConstraint) -> kernel.Constraint:
+        """``constraint`` in the kernel's terms, converted once."""
+        hit = self._bound.get(id(constraint))
+        if hit is None or hit[0] is not constraint:
+            hit = (constraint, kernel.constraint(self.robot, constraint))
+            self._bound[id(constraint)] = hit
+        return hit[1]
 
     # ------------------------------------------------------------------ public API
 
@@ -271,18 +286,14 @@ class Projector:
                 lowest priority of its own stage.
             rng: the only source of randomness (null-space kicks, restarts).
         """
-        levels = [self._bind_level(level) for level in [*globals_, *relatives]]
-        n_globals = len(globals_)
-        stages = [n_globals] if n_globals else []
-        stages += list(range(n_globals + 1, len(levels) + 1))
-        return self._run(q0, levels, stages, rng)
+        levels = [*globals_, *relatives]
+        return self._run(q0, levels, stages_of(len(globals_), len(relatives)), rng)
 
     def solve(
         self, q0: FloatArray, levels: Sequence[Level], rng: np.random.Generator
     ) -> ProjectionResult:
         """Project ``q0`` onto one hierarchy of ``levels`` at once (no incremental stages)."""
-        bound = [self._bind_level(level) for level in levels]
-        return self._run(q0, bound, [len(bound)] if bound else [], rng)
+        return self._run(q0, levels, [len(levels)] if levels else [], rng)
 
     def satisfies(
         self,
@@ -291,285 +302,71 @@ class Projector:
         tolerance: tuple[float, float] | None = None,
     ) -> bool:
         """True when every constraint holds at ``q`` within ``tolerance`` ((m, rad))."""
+        if not constraints:
+            return True
         position_tol, orientation_tol = tolerance or (
             self.options.position_tolerance,
             self.options.orientation_tolerance,
         )
-        self.kin.update(q)
-        for constraint in constraints:
-            evaluation = BoundConstraint(self.robot, constraint).evaluate(self.kin, jacobian=False)
-            if (
-                evaluation.position_violation > position_tol
-                or evaluation.orientation_violation > orientation_tol
-            ):
-                return False
-        return True
+        stack, space = self._stack(q, [list(constraints)], [1])
+        return bool(stack.satisfied(space.to_x(q), position_tol, orientation_tol))
 
     # ------------------------------------------------------------------ internals
 
-    def _bind_level(self, level: Level) -> list[BoundConstraint]:
-        items = [level] if isinstance(level, PoseConstraint) else list(level)
-        return [BoundConstraint(self.robot, c) for c in items]
-
-    def _violated(self, evaluation: Evaluation) -> bool:
-        return (
-            evaluation.position_violation > self.options.position_tolerance
-            or evaluation.orientation_violation > self.options.orientation_tolerance
+    def _stack(
+        self, q0: FloatArray, levels: Sequence[Sequence[PoseConstraint]], stages: list[int]
+    ) -> tuple[kernel.Stack, kernel.Space]:
+        q0 = np.asarray(q0, dtype=float)
+        space = kernel.space(self.robot, q0, self._joint_q.tolist(), self._floating)
+        bound: list[kernel.Constraint] = []
+        indices: list[list[int]] = []
+        for level in levels:
+            indices.append(list(range(len(bound), len(bound) + len(level))))
+            bound.extend(self.bind(c) for c in level)
+        n_base = BASE_NV if self._floating else 0
+        lower = np.concatenate(
+            [np.full(n_base, -math.inf), self.robot.lower[self._joint_q - BASE_NQ]]
         )
-
-    def _evaluate(
-        self, q: FloatArray, levels: Sequence[Sequence[BoundConstraint]], jacobian: bool
-    ) -> list[list[Evaluation]]:
-        kin = self.kin
-        if jacobian:
-            kin.update_jacobians(q)
-        else:
-            kin.update(q)
-        margin, columns = self.options.margin, self._jacobian_columns
-        return [
-            [c.evaluate(kin, jacobian=jacobian, columns=columns, margin=margin) for c in level]
-            for level in levels
-        ]
-
-    def _evaluate_level(self, level: Sequence[BoundConstraint]) -> list[Evaluation]:
-        margin, columns = self.options.margin, self._jacobian_columns
-        return [c.evaluate(self.kin, columns=columns, margin=margin) for c in level]
-
-    def _rank(self, evaluations: list[list[Evaluation]]) -> tuple[float, ...]:
-        """Per level, the summed violations (0 when the level holds): compared in priority
-        order, so a configuration that keeps the higher levels is always preferred."""
-        return tuple(
-            sum(e.position_violation + e.orientation_violation for e in level)
-            if any(self._violated(e) for e in level)
-            else 0.0
-            for level in evaluations
+        upper = np.concatenate(
+            [np.full(n_base, math.inf), self.robot.upper[self._joint_q - BASE_NQ]]
         )
-
-    def _first_violated(self, evaluations: list[list[Evaluation]]) -> int | None:
-        for k, level in enumerate(evaluations):
-            if any(self._violated(e) for e in level):
-                return k
-        return None
-
-    def _tasks(self, evaluations: list[list[Evaluation]]) -> list[tuple[FloatArray, FloatArray]]:
-        options = self.options
-        tasks = []
-        for level in evaluations:
-            jacobians, errors = [], []
-            for evaluation in level:
-                if evaluation.jacobian is None or not len(evaluation.error):
-                    continue
-                error = evaluation.error
-                n_pos = evaluation.n_position
-                scale = 1.0
-                if n_pos:
-                    norm = float(np.linalg.norm(error[:3]))
-                    if norm > options.max_position_error:
-                        scale = options.max_position_error / norm
-                if len(error) > n_pos:
-                    peak = float(np.max(np.abs(error[n_pos:])))
-                    if peak > options.max_orientation_error:
-                        scale = min(scale, options.max_orientation_error / peak)
-                jacobians.append(evaluation.jacobian)
-                errors.append(error * scale if scale < 1.0 else error)
-            if jacobians:
-                tasks.append((np.vstack(jacobians), np.concatenate(errors)))
-        return tasks
-
-    def _step(
-        self, q: FloatArray, tasks: list[tuple[FloatArray, FloatArray]]
-    ) -> tuple[FloatArray, list[FloatArray | None]]:
-        """One limited IK step from ``q``: the new configuration and the level projectors."""
-        options = self.options
-        n = len(self.columns)
-        v, projectors = hierarchical_dls(tasks, options.damping, n, options.nullspace_damping)
-        v = self._limit_step(v)
-        if options.limits == "saturate" and len(self._joint_q):
-            joints = q[self._joint_q]
-            for _ in range(2):
-                target = joints + v[self._joint_pos]
-                over = (target > self._upper) | (target < self._lower)
-                if not over.any():
-                    break
-                fixed_pos = self._joint_pos[over]
-                fixed_v = np.clip(target[over], self._lower[over], self._upper[over]) - joints[over]
-                keep = np.ones(n, dtype=bool)
-                keep[fixed_pos] = False
-                reduced = [(jac[:, keep], err - jac[:, fixed_pos] @ fixed_v) for jac, err in tasks]
-                v_free, _ = hierarchical_dls(
-                    reduced, options.damping, int(keep.sum()), options.nullspace_damping
-                )
-                v = np.zeros(n)
-                v[keep] = v_free
-                v[fixed_pos] = fixed_v
-                v = self._limit_step(v)
-        return self._integrate(q, v), projectors
-
-    def _limit_step(self, v: FloatArray) -> FloatArray:
-        peak = float(np.max(np.abs(v))) if len(v) else 0.0
-        if peak > self.options.max_step:
-            return v * (self.options.max_step / peak)
-        return v
-
-    def _integrate(self, q: FloatArray, v: FloatArray) -> FloatArray:
-        full = np.zeros(self.robot.nv)
-        full[self.columns] = v
-        out: FloatArray = pin.integrate(self.robot.model, q, full)
-        if len(self._joint_q):
-            out[self._joint_q] = np.clip(out[self._joint_q], self._lower, self._upper)
-        return out
-
-    def _perturb(self, q: FloatArray, rng: np.random.Generator, restart: int) -> FloatArray:
-        """``q`` with Gaussian noise of ``restart × restart_sigma`` on the active joints."""
-        out = q.copy()
-        if len(self._joint_q):
-            sigma = self.options.restart_sigma * restart
-            noise = rng.normal(0.0, sigma, len(self._joint_q))
-            out[self._joint_q] = np.clip(q[self._joint_q] + noise, self._lower, self._upper)
-        return out
+        if self._floating:
+            lower[3:6], upper[3:6] = -math.pi, math.pi
+        stack = kernel.Stack(space, bound, indices, stages, lower, upper)
+        stack.options = self._kernel_options
+        return stack, space
 
     def _run(
         self,
         q0: FloatArray,
-        levels: list[list[BoundConstraint]],
+        levels: Sequence[Level],
         stages: list[int],
         rng: np.random.Generator,
     ) -> ProjectionResult:
-        options = self.options
-        q = np.array(q0, dtype=float)
-        if len(self._joint_q):
-            q[self._joint_q] = np.clip(q[self._joint_q], self._lower, self._upper)
-        deadline = None if options.time_limit is None else time.perf_counter() + options.time_limit
-        iterations = 0
-        restarts = 0
-        known: list[list[Evaluation]] = []  # evaluations of the levels solved so far, at q
-        for depth in stages:
-            stage_levels = levels[:depth]
-            start = q
-            best: _Attempt | None = None
-            solved = False
-            while True:
-                initial = None
-                if start is q and known:
-                    self.kin.update_jacobians(q)
-                    initial = known + [
-                        self._evaluate_level(level) for level in stage_levels[len(known) :]
-                    ]
-                attempt, spent, timed_out = self._descend(
-                    start, stage_levels, rng, deadline, initial
-                )
-                iterations += spent
-                if best is None or attempt.rank < best.rank:
-                    best = attempt
-                if self._first_violated(attempt.evaluations) is None:
-                    solved = True
-                    break
-                if timed_out or restarts >= options.max_restarts:
-                    break
-                restarts += 1
-                start = self._perturb(q, rng, restarts)
-            assert best is not None
-            if not solved:
-                return self._failure(best, levels, depth, iterations, restarts, timed_out)
-            q, known = best.q, best.evaluations
-        worst = max(
-            (max(e.position_violation, e.orientation_violation) for lv in known for e in lv),
-            default=0.0,
+        grouped = [
+            [level] if isinstance(level, PoseConstraint) else list(level) for level in levels
+        ]
+        q_start = np.array(q0, dtype=float)
+        joints = self._joint_q
+        q_start[joints] = np.clip(
+            q_start[joints], self.robot.lower[joints - BASE_NQ], self.robot.upper[joints - BASE_NQ]
         )
-        return ProjectionResult(q, True, iterations, restarts, None, worst, None)
-
-    def _descend(
-        self,
-        q: FloatArray,
-        levels: list[list[BoundConstraint]],
-        rng: np.random.Generator,
-        deadline: float | None,
-        initial: list[list[Evaluation]] | None = None,
-    ) -> tuple[_Attempt, int, bool]:
-        """Descent from ``q`` with null-space kicks: (best attempt, iterations, timed out).
-
-        ``initial``, when given, holds the evaluations of ``levels`` at ``q`` (with Jacobians).
-        """
-        options = self.options
-        history: list[float] = []  # lowest merit (summed violations) so far, per iteration
-        lowest = np.inf
-        kicks = 0
-        best: _Attempt | None = None
-        for iteration in range(options.max_iterations + 1):
-            if iteration == 0 and initial is not None:
-                evaluations = initial
-            else:
-                evaluations = self._evaluate(q, levels, jacobian=True)
-            rank = self._rank(evaluations)
-            merit = sum(rank)
-            lowest = min(lowest, merit)
-            if best is None or rank < best.rank:
-                best = _Attempt(q, rank, evaluations)
-            first = self._first_violated(evaluations)
-            if first is None:
-                return _Attempt(q, rank, evaluations), iteration, False
-            if iteration == options.max_iterations:
-                break
-            if deadline is not None and time.perf_counter() > deadline:
-                return best, iteration, True
-            tasks = self._tasks(evaluations)
-            history.append(lowest)
-            stalled = (
-                len(history) > options.stall_iterations
-                and history[-1] > options.stall_ratio * history[-1 - options.stall_iterations]
+        if not any(grouped):
+            return ProjectionResult(q_start, True, 0, 0, None, 0.0, None)
+        stack, space = self._stack(q_start, grouped, stages)
+        result = stack.project(space.to_x(q_start), int(rng.integers(SEED_BOUND)))
+        q = space.to_q(result.x)
+        if result.success:
+            return ProjectionResult(
+                q, True, result.iterations, result.restarts, None, result.worst_violation, None
             )
-            if stalled:
-                if kicks >= options.max_kicks:
-                    return best, iteration, False
-                kicks += 1
-                history.clear()
-                q = self._kick(best.q, levels[:first], rng)
-                continue
-            q, _ = self._step(q, tasks)
-        assert best is not None
-        return best, options.max_iterations, False
-
-    def _kick(
-        self, q: FloatArray, satisfied: list[list[BoundConstraint]], rng: np.random.Generator
-    ) -> FloatArray:
-        """``q`` moved by a random velocity in the null space of the satisfied levels."""
-        n = len(self.columns)
-        v = rng.normal(0.0, self.options.kick_size, n)
-        if satisfied:
-            evaluations = self._evaluate(q, satisfied, jacobian=True)
-            jac = np.vstack(
-                [e.jacobian for level in evaluations for e in level if e.jacobian is not None]
-            )
-            if len(jac):
-                system = jac @ jac.T
-                system.flat[:: system.shape[0] + 1] += self.options.nullspace_damping**2
-                v = v - jac.T @ _solve_spd(system, jac @ v)
-        return self._integrate(q, self._limit_step(v))
-
-    def _failure(
-        self,
-        best: _Attempt,
-        levels: list[list[BoundConstraint]],
-        depth: int,
-        iterations: int,
-        restarts: int,
-        timed_out: bool,
-    ) -> ProjectionResult:
-        first = self._first_violated(best.evaluations)
-        assert first is not None
-        level = best.evaluations[first]
-        names = ", ".join(c.name for c in levels[first])
-        position = max(e.position_violation for e in level)
-        orientation = max(e.orientation_violation for e in level)
-        worst = max(
-            max(e.position_violation, e.orientation_violation)
-            for stage_level in best.evaluations
-            for e in stage_level
+        names = [", ".join(c.name for c in level) for level in grouped]
+        return ProjectionResult(
+            q,
+            False,
+            result.iterations,
+            result.restarts,
+            result.failed_level,
+            result.worst_violation,
+            failure_reason(names, result),
         )
-        why = "time limit reached" if timed_out else "no progress"
-        reason = (
-            f"level {first} ({names}) still {position:.3g} m / {orientation:.3g} rad outside "
-            f"its volume ({why} after {iterations} iterations, {restarts} restarts; "
-            f"stage with {depth} levels)"
-        )
-        return ProjectionResult(best.q, False, iterations, restarts, first, worst, reason)

@@ -10,7 +10,9 @@ r2op plans one subtask in the coordinates that move:
 
 Every other coordinate of ``q`` stays as in the start. A rotation vector about the start
 orientation is a chart of SO(3) without singularity for ``|w| < π``, far beyond any subtask's
-base rotation, so straight lines in ``x`` are sensible interpolations.
+base rotation, so straight lines in ``x`` are sensible interpolations. The mappings run in
+the compiled kernel (:attr:`AmbientSpace.kernel`), which also evaluates constraint stacks in
+these coordinates (:mod:`r2op.plan.stack`).
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
+from r2op.plan import kernel
 from r2op.robot.model import BASE_NQ, BASE_NV, Robot
 
 FloatArray = npt.NDArray[np.float64]
@@ -85,27 +88,26 @@ class AmbientSpace:
             np.concatenate([np.arange(BASE_NV), self.joint_v]) if floating_base else self.joint_v
         )
         """The velocity coordinates that move, in the order of ``x``."""
+        self.kernel = kernel.space(robot, start, self.joint_q.tolist(), floating_base)
+        """The kernel's copy of this space (the same mappings, compiled)."""
 
     # ----------------------------------------------------------------------------- mapping
 
     def to_q(self, x: FloatArray) -> FloatArray:
         """The configuration (nq,) at coordinates ``x``."""
-        q = self.start.copy()
-        if self.offset:
-            q[:3] = x[:3]
-            rotation = self._rotation0 @ pin.exp3(np.asarray(x[3:6], dtype=float))
-            q[3:7] = pin.Quaternion(rotation).coeffs()
-        q[self.joint_q] = x[self.offset :]
+        q: FloatArray = self.kernel.to_q(np.asarray(x, dtype=float))
         return q
+
+    def to_q_many(self, xs: FloatArray) -> FloatArray:
+        """The configurations (N × nq) at N coordinates ``xs`` (N × dimension)."""
+        qs: FloatArray = self.kernel.to_q_many(
+            np.asarray(xs, dtype=float).reshape(-1, self.dimension)
+        )
+        return qs
 
     def to_x(self, q: FloatArray) -> FloatArray:
         """The coordinates of configuration ``q`` (the non-moving part of ``q`` is ignored)."""
-        x = np.empty(self.dimension)
-        if self.offset:
-            x[:3] = q[:3]
-            rotation = pin.Quaternion(np.asarray(q[3:7], dtype=float)).matrix()
-            x[3:6] = pin.log3(self._rotation0.T @ rotation)
-        x[self.offset :] = q[self.joint_q]
+        x: FloatArray = self.kernel.to_x(np.asarray(q, dtype=float))
         return x
 
     def contains(self, x: FloatArray, tolerance: float = 1e-9) -> bool:

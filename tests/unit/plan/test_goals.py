@@ -1,4 +1,4 @@
-"""Goal sampling on planar3: goals on the stack, joint goals, failures as counts."""
+"""Goal sampling on planar3 and R2: goals on the stack, seed kinds, failures that explain."""
 
 from __future__ import annotations
 
@@ -7,10 +7,11 @@ import pytest
 
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
 from r2op.plan.goals import sample_goals
-from r2op.plan.projection import Projector
+from r2op.plan.projection import ProjectionOptions
 from r2op.plan.space import AmbientSpace
+from r2op.plan.stack import BoundStack, StackProjection
 from r2op.robot.kinematics import Kinematics
-from r2op.robot.model import BASE_NQ, Robot
+from r2op.robot.model import Robot
 
 
 @pytest.fixture(scope="module")
@@ -30,115 +31,141 @@ def _tip_goal(robot: Robot, joints: list[float], size: float = 0.02) -> PoseCons
     )
 
 
-def _setup(robot: Robot, joints: tuple[str, ...] = ("joint1", "joint2", "joint3")):  # type: ignore[no-untyped-def]
-    start = robot.configuration(pose="home")
-    space = AmbientSpace(robot, start, joints, floating_base=False)
-    projector = Projector(robot, joints)
-    seed_joints = np.array([robot.q_index(n) for n in joints], dtype=np.int64)
-    return space, projector, seed_joints
+def _space(robot: Robot, joints: tuple[str, ...] = ("joint1", "joint2", "joint3")) -> AmbientSpace:
+    return AmbientSpace(robot, robot.configuration(pose="home"), joints, floating_base=False)
 
 
-def test_goals_are_distinct_and_on_the_stack(planar3: Robot) -> None:
-    space, projector, seed_joints = _setup(planar3)
-    goal = _tip_goal(planar3, [1.0, 0.5, 0.3])
+def _stack(space: AmbientSpace, goal: PoseConstraint) -> BoundStack:
+    return BoundStack(space, [goal], [], ProjectionOptions())
+
+
+def _columns(space: AmbientSpace) -> np.ndarray:
+    return np.arange(space.offset, space.dimension, dtype=np.int64)
+
+
+def test_goals_are_distinct_on_the_stack_and_nearest_first(planar3: Robot) -> None:
+    space = _space(planar3)
+    stack = _stack(space, _tip_goal(planar3, [1.0, 0.5, 0.3]))
     sampling = sample_goals(
         space,
-        lambda q, rng: projector.project(q, [goal], [], rng),
-        lambda q: None,
+        stack.project,
+        lambda x: None,
         np.random.default_rng(0),
         samples=4,
-        attempts=20,
+        attempts=40,
         sigma=0.5,
-        seed_joints=seed_joints,
+        seed_columns=_columns(space),
     )
     assert len(sampling.goals) == 4 and sampling.attempts >= 4 and sampling.projections > 0
-    for q in sampling.goals:
-        assert projector.satisfies(q, [goal]) and planar3.within_limits(q)
-    distinct = {tuple(np.round(q[BASE_NQ:], 6)) for q in sampling.goals}
-    assert len(distinct) == 4
+    start = space.to_x(space.start)
+    distances = [float(np.max(np.abs(g - start))) for g in sampling.goals]
+    assert distances == sorted(distances)
+    for x in sampling.goals:
+        assert stack.satisfied(x, (1e-5, 1e-5)) and space.contains(x)
+    assert len({tuple(np.round(x, 6)) for x in sampling.goals}) == 4
 
 
-def test_failures_are_counted_with_reasons(planar3: Robot) -> None:
-    space, projector, seed_joints = _setup(planar3)
+def test_failures_say_how_close_each_level_came(planar3: Robot) -> None:
+    space = _space(planar3)
     target = np.eye(4)
     target[0, 3] = 3.0  # the arm reaches 1.2 m
     far = PoseConstraint(
         "too far", FrameRef("tip"), FrameRef.world(), target, PositionVolume.of_sphere(0.01)
     )
+    stack = _stack(space, far)
     sampling = sample_goals(
         space,
-        lambda q, rng: projector.project(q, [far], [], rng),
-        lambda q: None,
+        stack.project,
+        lambda x: None,
         np.random.default_rng(0),
         samples=2,
         attempts=3,
         sigma=0.5,
-        seed_joints=seed_joints,
+        seed_columns=_columns(space),
+        level_violations=stack.level_violations,
     )
     assert sampling.goals == () and sampling.attempts == 3
     assert sampling.failed_levels == {0: 3}
     assert sampling.last_reason is not None and "too far" in sampling.last_reason
+    ((position, orientation),) = sampling.closest
+    assert position == pytest.approx(3.0 - 1.2 - 0.01, abs=1e-3) and orientation == 0.0
+
+
+def test_collisions_are_counted_with_their_pairs_and_reseeded_nearby(planar3: Robot) -> None:
+    space = _space(planar3)
+    stack = _stack(space, _tip_goal(planar3, [1, 0, 0]))
+    seeds: list[np.ndarray] = []
+
+    def project(x: np.ndarray, rng: np.random.Generator) -> StackProjection:
+        seeds.append(x.copy())
+        return stack.project(x, rng)
+
     rejected = sample_goals(
         space,
-        lambda q, rng: projector.project(q, [_tip_goal(planar3, [1, 0, 0])], [], rng),
-        lambda q: "collision",
+        project,
+        lambda x: "collision",
         np.random.default_rng(0),
         samples=2,
         attempts=3,
         sigma=0.5,
-        seed_joints=seed_joints,
+        seed_columns=_columns(space),
+        colliding_pairs=lambda x: [("link1", "link3")],
     )
     assert rejected.goals == () and rejected.failures == {"collision": 3}
+    assert rejected.pairs == {("link1", "link3"): 3}
+    # after a colliding solution, the next seed is drawn near that solution, not the start
+    assert np.max(np.abs(seeds[1] - space.to_x(space.start))) > 0.3
 
 
 def test_joint_goal_is_kept(planar3: Robot) -> None:
-    space, _, _ = _setup(planar3)
-    moving = ("joint2", "joint3")  # joint1 is set by the joint goal
-    projector = Projector(planar3, moving)
+    space = _space(planar3)
     goal = _tip_goal(planar3, [0.7, 0.4, -0.2], size=0.01)
-    seed_joints = np.array([planar3.q_index(n) for n in moving], dtype=np.int64)
+    lower, upper = space.lower.copy(), space.upper.copy()
+    lower[0] = upper[0] = 0.7  # joint1 is held by the bounds: a joint goal
+    stack = BoundStack(space, [goal], [], ProjectionOptions(), bounds=(lower, upper))
     sampling = sample_goals(
         space,
-        lambda q, rng: projector.project(q, [goal], [], rng),
-        lambda q: None,
+        stack.project,
+        lambda x: None,
         np.random.default_rng(1),
         samples=2,
         attempts=30,
         sigma=0.5,
-        seed_joints=seed_joints,
-        joint_goal={planar3.q_index("joint1"): 0.7},
+        seed_columns=np.array([1, 2], dtype=np.int64),
+        joint_goal={0: 0.7},
     )
     assert sampling.goals
-    for q in sampling.goals:
-        assert q[planar3.q_index("joint1")] == 0.7
-        assert projector.satisfies(q, [goal])
+    for x in sampling.goals:
+        assert x[0] == 0.7 and stack.satisfied(x, (1e-5, 1e-5))
 
 
-def test_every_other_seed_is_drawn_near_the_start(planar3: Robot) -> None:
-    """Seeds alternate between σ and ``near`` × σ about the start (the first is the start)."""
-    from r2op.plan.projection import ProjectionResult
-
-    space, _, seed_joints = _setup(planar3)
+def test_seed_kinds_take_turns_near_wide_and_uniform(planar3: Robot) -> None:
+    """After the start: near (``near`` × σ), wide (σ), uniform within the limits, in turn."""
+    space = _space(planar3)
     seeds: list[np.ndarray] = []
 
-    def record(q: np.ndarray, rng: np.random.Generator) -> ProjectionResult:
-        seeds.append(q.copy())
-        return ProjectionResult(q, False, 1, 0, 0, 1.0, "no")
+    def record(x: np.ndarray, rng: np.random.Generator) -> StackProjection:
+        seeds.append(x.copy())
+        return StackProjection(x, False, 1, 0, "no")
 
     sampling = sample_goals(
         space,
         record,
-        lambda q: None,
+        lambda x: None,
         np.random.default_rng(1),
         samples=1,
-        attempts=400,
+        attempts=601,
         sigma=0.2,
-        seed_joints=seed_joints,
+        seed_columns=_columns(space),
         near=0.25,
     )
-    assert sampling.attempts == 400 and not sampling.goals
-    offsets = np.array(seeds)[:, seed_joints] - space.start[seed_joints]
+    assert sampling.attempts == 601 and not sampling.goals
+    offsets = np.array(seeds) - space.to_x(space.start)
     assert np.all(offsets[0] == 0)
-    wide, near = offsets[1:200:2], offsets[2:200:2]  # the first half: Gaussian seeds
-    assert np.std(wide) == pytest.approx(0.2, rel=0.15)
+    near, wide, uniform = offsets[1::3], offsets[2::3], np.array(seeds)[3::3]
     assert np.std(near) == pytest.approx(0.05, rel=0.15)
+    assert np.std(wide) == pytest.approx(0.2, rel=0.15)
+    span = space.upper - space.lower
+    spread = (uniform - space.lower) / span
+    assert np.all((spread >= 0) & (spread <= 1))
+    assert np.std(spread) == pytest.approx(np.sqrt(1 / 12), rel=0.15)  # uniform on [0, 1]

@@ -5,19 +5,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from r2op.plan import ompl_bridge
 from r2op.plan.ompl_bridge import SearchOptions, search
 
 LOWER, UPPER = np.full(3, -2.0), np.full(3, 2.0)
 SOUTH, NORTH = np.array([0.0, 0.0, -1.0]), np.array([0.0, 0.0, 1.0])
 
 
-def _function(x: np.ndarray) -> np.ndarray:
-    return np.array([np.linalg.norm(x) - 1.0])
+def _function(x: np.ndarray, out: np.ndarray) -> None:
+    out[0] = np.linalg.norm(x) - 1.0
 
 
-def _jacobian(x: np.ndarray) -> np.ndarray:
-    return (x / np.linalg.norm(x))[None, :]
+def _jacobian(x: np.ndarray, out: np.ndarray) -> None:
+    out[0, :] = x / np.linalg.norm(x)
 
 
 def _project(x: np.ndarray) -> bool:
@@ -31,7 +30,6 @@ def _valid(x: np.ndarray) -> bool:
 
 @pytest.mark.parametrize("space", ["projected", "newton", "tangent_bundle", "atlas"])
 def test_sphere_path_stays_on_the_manifold_and_valid(space: str) -> None:
-    ompl_bridge.seed_once(1)
     calls = []
 
     def valid(x: np.ndarray) -> bool:
@@ -48,7 +46,7 @@ def test_sphere_path_stays_on_the_manifold_and_valid(space: str) -> None:
         is_valid=valid,
         project=_project,
         jacobian=_jacobian,
-        options=SearchOptions(time_limit=5.0, space=space),  # type: ignore[arg-type]
+        options=SearchOptions(space=space, seed=1),  # type: ignore[arg-type]
     )
     assert result.solved and result.status == "Exact solution"
     assert result.tree_states >= 2 and calls
@@ -59,8 +57,7 @@ def test_sphere_path_stays_on_the_manifold_and_valid(space: str) -> None:
         assert _valid(point)
 
 
-def test_unreachable_goal_times_out() -> None:
-    ompl_bridge.seed_once(1)
+def test_an_unreachable_goal_stops_at_the_iteration_budget() -> None:
     result = search(
         LOWER,
         UPPER,
@@ -70,15 +67,49 @@ def test_unreachable_goal_times_out() -> None:
         codimension=1,
         is_valid=lambda x: abs(x[2]) > 0.1,
         project=_project,
-        options=SearchOptions(time_limit=0.2),
+        options=SearchOptions(iterations=300, time_limit=600.0),
     )
     assert not result.solved and result.path == ()
-    assert result.seconds >= 0.19
+    assert result.iterations == 300 and not result.timed_out
 
 
-def test_seed_once_keeps_the_first_seed() -> None:
-    first = ompl_bridge.seed_once(5)
-    assert ompl_bridge.seed_once(first + 1) == first
+def test_the_time_limit_is_a_safety_net_that_says_it_fired() -> None:
+    result = search(
+        LOWER,
+        UPPER,
+        SOUTH,
+        [NORTH],
+        function=_function,
+        codimension=1,
+        is_valid=lambda x: abs(x[2]) > 0.1,
+        project=_project,
+        options=SearchOptions(iterations=10**9, time_limit=0.0),
+    )
+    assert not result.solved and result.timed_out
+
+
+def _sphere_path(seed: int) -> tuple[np.ndarray, ...]:
+    return search(
+        LOWER,
+        UPPER,
+        SOUTH,
+        [NORTH],
+        function=_function,
+        codimension=1,
+        is_valid=_valid,
+        project=_project,
+        options=SearchOptions(seed=seed),
+    ).path
+
+
+def test_a_search_depends_only_on_its_seed() -> None:
+    """Each search seeds OMPL itself: A, then B, then A again give A's path twice."""
+    first = _sphere_path(3)
+    other = _sphere_path(4)
+    again = _sphere_path(3)
+    assert len(first) > 2
+    assert np.array_equal(np.array(first), np.array(again))
+    assert len(first) != len(other) or not np.array_equal(np.array(first), np.array(other))
 
 
 def test_missing_callbacks_are_rejected() -> None:

@@ -149,9 +149,9 @@ def test_a_shortcut_through_the_box_is_made_again_at_the_fine_step(
 ) -> None:
     """Shortcuts are checked at the search's coarse step: when the fine densification finds
     one in collision, shortcutting is done again at the fine step and the plan succeeds."""
-    import r2op.plan.planner as planner_module
+    import r2op.plan.finish as finish_module
 
-    real = planner_module.shortcut
+    real = finish_module.shortcut
     steps: list[float] = []
 
     def coarse_misses_the_box(path, project, valid, scales, *, step, max_attempts):  # type: ignore[no-untyped-def]
@@ -160,7 +160,7 @@ def test_a_shortcut_through_the_box_is_made_again_at_the_fine_step(
             return [path[0], path[-1]], 1
         return real(path, project, valid, scales, step=step, max_attempts=max_attempts)
 
-    monkeypatch.setattr(planner_module, "shortcut", coarse_misses_the_box)
+    monkeypatch.setattr(finish_module, "shortcut", coarse_misses_the_box)
     problem = _planar_problem(planar3, heading=False)
     result = plan(problem, PlannerOptions(seed=1))
     _check_trajectory(problem, result)
@@ -174,10 +174,11 @@ def test_a_path_that_cannot_be_densified_is_searched_again(
 ) -> None:
     """When every densification of the first search's path fails (a collision inside an
     edge), the planner searches again instead of failing; with no search left, it fails."""
+    import r2op.plan.finish as finish_module
     import r2op.plan.planner as planner_module
     from r2op.plan.interpolate import Densified
 
-    real_densify, real_search = planner_module.densify, planner_module.ompl_bridge.search
+    real_densify, real_search = finish_module.densify, planner_module.ompl_bridge.search
     searches: list[int] = []
 
     def counted_search(*args, **kwargs):  # type: ignore[no-untyped-def]
@@ -190,7 +191,7 @@ def test_a_path_that_cannot_be_densified_is_searched_again(
         return real_densify(path, *args, **kwargs)
 
     monkeypatch.setattr(planner_module.ompl_bridge, "search", counted_search)
-    monkeypatch.setattr(planner_module, "densify", first_path_fails)
+    monkeypatch.setattr(finish_module, "densify", first_path_fails)
     problem = _planar_problem(planar3, heading=False)
     result = plan(problem, PlannerOptions(seed=1))
     _check_trajectory(problem, result)

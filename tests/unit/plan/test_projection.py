@@ -179,19 +179,6 @@ def test_unreachable_goal_fails_with_a_reason(planar3: Robot) -> None:
     assert result.iterations <= 3 * 31
 
 
-def test_time_limit_stops_the_search(planar3: Robot) -> None:
-    target = np.eye(4)
-    target[:3, 3] = [5.0, 0.0, 0.0]
-    far = PoseConstraint(
-        "too far", FrameRef("tip"), FrameRef.world(), target, PositionVolume.of_sphere(0.01)
-    )
-    options = ProjectionOptions(time_limit=0.0, max_restarts=1000)
-    result = Projector.for_group(planar3, "arm", options).project(
-        planar3.configuration(), [far], [], np.random.default_rng(0)
-    )
-    assert not result.success and result.reason is not None and "time limit" in result.reason
-
-
 def _planar_chain(robot: Robot, q: np.ndarray) -> tuple[PoseConstraint, PoseConstraint]:
     """Global: link3's origin held (1 mm); relative: the tip's heading in link1 (0.01 rad)."""
     kin = Kinematics(robot)
