@@ -278,8 +278,10 @@ def _compile_motion(
     joint_goal, pose_goal = _joint_goal(robot, subtask)
     goal_entries = [*stacks.goal, *(e for w in stacks.waypoint_goals for e in w.goal)]
     # The goal moves its constrained frames (not the bases they are relative to) and, for a
-    # joint-space or named-pose goal, every link a goal joint drives.
+    # joint-space or named-pose goal, every link a goal joint drives; the robot frames it is
+    # relative to decide whether the motion can stay in the upper body.
     moved = _links(link_of, [e.frame for e in goal_entries])
+    spanned = _links(link_of, [e.base for e in goal_entries])
     if joint_goal is not None:
         moved += _joint_children(robot, joint_goal)
     every = [*stacks.fixed, *stacks.path, *goal_entries]
@@ -291,6 +293,7 @@ def _compile_motion(
         moved=moved,
         constrained=constrained,
         held=held,
+        spanned=spanned,
         free_floating=robot.description.free_floating,
     )
     path = (*stacks.fixed, *stacks.path)

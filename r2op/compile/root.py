@@ -3,11 +3,13 @@
 The root frame is the frame a subtask's motion is planned from (Baker et al., Sec. IV-A: "the
 constrained frame becomes the root frame of the kinematic tree"):
 
-* When every frame a goal moves lies strictly inside the torso's subtree (hands, arms), the
+* When every frame a goal moves lies strictly inside the torso's subtree (hands, arms), and
+  every robot frame a goal is relative to lies in that subtree too (the torso, a palm), the
   torso roots the motion: only the joints between it and the constrained upper-body frames
   move (the goal's, and every other upper-body frame a constraint names, such as the other
   palm of a bimanual hold), so whatever holds the robot (fixed grippers, and the path
-  constraints on the lower body) stays as it was.
+  constraints on the lower body) stays as it was. A goal relative to a frame outside it (a
+  palm in a foot's frame) relates the two ends of the body: the legs move too.
 * Otherwise the root is the tightly held frame (normally a fixed gripper) nearest the torso,
   and every joint on the paths from it to the constrained frames moves, together with the
   floating base (which follows from the root being held).
@@ -50,6 +52,7 @@ def choose_root(
     moved: Sequence[str],
     constrained: Iterable[str],
     held: Sequence[str],
+    spanned: Iterable[str] = (),
     free_floating: bool = False,
 ) -> RootChoice:
     """Choose the root frame and the moving joints of one subtask.
@@ -61,10 +64,12 @@ def choose_root(
             the child links of a joint-space or named-pose goal's joints), in source order.
         constrained: every robot frame of the subtask's constraints (path, goal, fixed).
         held: frames of tight global constraints (fixed links), in source order.
+        spanned: robot frames the goal constraints are relative to.
         free_floating: the robot may move with nothing held.
     """
-    upper = set(graph.subtree(torso)) - {torso}
-    if moved and all(frame in upper for frame in moved):
+    subtree = set(graph.subtree(torso))
+    upper = subtree - {torso}
+    if moved and all(f in upper for f in moved) and all(f in subtree for f in spanned):
         targets = [*moved, *(f for f in constrained if f in upper)]
         return RootChoice(torso, "upper-body", _joints_towards(graph, torso, targets), False)
     if held:
