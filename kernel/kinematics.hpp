@@ -60,6 +60,7 @@ struct Joint {
   Mat3 rotation = Mat3::Identity();  // placement in the parent joint's frame
   Vec3 translation = Vec3::Zero();
   int iq = -1;  // first configuration index
+  int iv = -1;  // first velocity index
 };
 
 struct Frame {
@@ -73,6 +74,7 @@ class Tree {
   std::vector<Joint> joints;
   std::vector<Frame> frames;
   int nq = 0;
+  int nv = 0;
 
   void check() const {
     for (std::size_t j = 1; j < joints.size(); ++j)
@@ -109,6 +111,12 @@ class Space {
         for (std::size_t k = 0; k < joint_q.size(); ++k)
           if (joint_q[k] == joint.iq) column_[j] = offset_ + static_cast<int>(k);
       }
+    }
+    joint_v_.assign(joint_q.size(), -1);
+    for (const Joint& joint : tree.joints) {
+      if (joint.kind != JointKind::revolute && joint.kind != JointKind::prismatic) continue;
+      for (std::size_t k = 0; k < joint_q.size(); ++k)
+        if (joint_q[k] == joint.iq) joint_v_[k] = joint.iv;
     }
     if (floating && free_flyer_ < 0) throw std::invalid_argument("the robot has no free-flyer");
     if (free_flyer_ >= 0) {
@@ -155,6 +163,20 @@ class Space {
     }
     for (std::size_t k = 0; k < joint_q_.size(); ++k) x[offset_ + k] = q[joint_q_[k]];
     return x;
+  }
+
+  // The pinocchio velocity (nv) of moving along xdot at x: the base's [R_bᵀ ṗ, Jr(w) ẇ]
+  // (base axes) and the joint rates.
+  VecX velocity(const VecX& x, const VecX& xdot) const {
+    VecX v = VecX::Zero(tree_.nv);
+    if (floating_) {
+      const int iv = tree_.joints[free_flyer_].iv;
+      const Mat3 rotation = rotation0_ * exp3(x.segment<3>(3));
+      v.segment<3>(iv) = rotation.transpose() * xdot.head<3>();
+      v.segment<3>(iv + 3) = right_jacobian(x.segment<3>(3)) * xdot.segment<3>(3);
+    }
+    for (std::size_t k = 0; k < joint_v_.size(); ++k) v[joint_v_[k]] = xdot[offset_ + k];
+    return v;
   }
 
   // Forward kinematics at x: the world placement of every joint.
@@ -233,6 +255,7 @@ class Space {
   const Tree& tree_;
   VecX start_;
   std::vector<int> joint_q_;
+  std::vector<int> joint_v_;  // velocity index of each moving joint
   bool floating_;
   int offset_ = 0;
   int dimension_ = 0;

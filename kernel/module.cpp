@@ -22,15 +22,18 @@ namespace {
 
 Tree make_tree(const std::vector<int>& parents, const std::vector<int>& kinds,
                const std::vector<Vec3>& axes, const std::vector<Transform>& placements,
-               const std::vector<int>& iq, const std::vector<int>& frame_joints,
-               const std::vector<Transform>& frame_placements, int nq) {
+               const std::vector<int>& iq, const std::vector<int>& iv,
+               const std::vector<int>& frame_joints,
+               const std::vector<Transform>& frame_placements, int nq, int nv) {
   const std::size_t n = parents.size();
-  if (kinds.size() != n || axes.size() != n || placements.size() != n || iq.size() != n)
+  if (kinds.size() != n || axes.size() != n || placements.size() != n || iq.size() != n ||
+      iv.size() != n)
     throw std::invalid_argument("every joint needs a parent, kind, axis, placement and index");
   if (frame_joints.size() != frame_placements.size())
     throw std::invalid_argument("every frame needs a joint and a placement");
   Tree tree;
   tree.nq = nq;
+  tree.nv = nv;
   for (std::size_t j = 0; j < n; ++j) {
     Joint joint;
     joint.parent = parents[j];
@@ -40,9 +43,11 @@ Tree make_tree(const std::vector<int>& parents, const std::vector<int>& kinds,
     joint.rotation = placements[j].topLeftCorner<3, 3>();
     joint.translation = placements[j].topRightCorner<3, 1>();
     joint.iq = iq[j];
+    joint.iv = iv[j];
     const int width = joint.kind == JointKind::free_flyer ? 7 : (joint.kind == JointKind::universe ? 0 : 1);
-    if (width && (joint.iq < 0 || joint.iq + width > nq))
-      throw std::invalid_argument("a joint's configuration index is out of range");
+    const int rates = joint.kind == JointKind::free_flyer ? 6 : width;
+    if (width && (joint.iq < 0 || joint.iq + width > nq || joint.iv < 0 || joint.iv + rates > nv))
+      throw std::invalid_argument("a joint's configuration or velocity index is out of range");
     tree.joints.push_back(joint);
   }
   for (std::size_t f = 0; f < frame_joints.size(); ++f) {
@@ -101,10 +106,11 @@ NB_MODULE(_kernel, m) {
 
   nb::class_<Tree>(m, "Tree")
       .def(nb::new_(&make_tree), "parents"_a, "kinds"_a, "axes"_a, "placements"_a, "iq"_a,
-           "frame_joints"_a, "frame_placements"_a, "nq"_a)
+           "iv"_a, "frame_joints"_a, "frame_placements"_a, "nq"_a, "nv"_a)
       .def_prop_ro("joints", [](const Tree& t) { return t.joints.size(); })
       .def_prop_ro("frames", [](const Tree& t) { return t.frames.size(); })
-      .def_ro("nq", &Tree::nq);
+      .def_ro("nq", &Tree::nq)
+      .def_ro("nv", &Tree::nv);
 
   nb::class_<Space>(m, "Space")
       .def(nb::init<const Tree&, const VecX&, const std::vector<int>&, bool>(), "tree"_a,
@@ -120,6 +126,16 @@ NB_MODULE(_kernel, m) {
              return out;
            },
            "xs"_a)
+      .def("velocities",
+           [](const Space& s, const MatX& xs, const MatX& xdots) {
+             if (xs.rows() != xdots.rows() || xs.cols() != xdots.cols())
+               throw std::invalid_argument("one velocity per point");
+             MatX out(xs.rows(), s.tree().nv);
+             for (Eigen::Index k = 0; k < xs.rows(); ++k)
+               out.row(k) = s.velocity(xs.row(k).transpose(), xdots.row(k).transpose());
+             return out;
+           },
+           "xs"_a, "xdots"_a, "Pinocchio velocities (N × nv) of moving along xdots at xs.")
       .def("frame_pose",
            [](Space& s, const VecX& x, int frame) {
              check_frame(s, frame);

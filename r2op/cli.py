@@ -203,6 +203,12 @@ def plan(
     first: FromOption = None,
     last: UntilOption = None,
     allow_outside: Annotated[bool, typer.Option(help="Allow files outside its folder.")] = False,
+    timing: Annotated[
+        bool,
+        typer.Option(
+            help="Record planning times in the plan file (--no-timing: byte-identical output)."
+        ),
+    ] = True,
 ) -> None:
     """Plan every subtask, each from the previous plan's end state; summarise the plans."""
     from r2op.plan.operation import SubtaskPlan, plan_json, plan_operation
@@ -233,7 +239,7 @@ def plan(
         )
     console.print(plan_table(planned))
     if out is not None:
-        out.write_text(plan_json(planned), encoding="utf-8")
+        out.write_text(plan_json(planned, timing=timing), encoding="utf-8")
         errors.print(f"wrote {out}")
     failure = planned.failure
     if failure is not None:
@@ -244,6 +250,8 @@ def plan(
             f"planned: {escape(failure.message or '')}",
             soft_wrap=True,
         )
+        if failure.hint is not None:
+            errors.print(f"  [bold]hint:[/] {escape(failure.hint)}", soft_wrap=True)
         _exit(ExitCode.PLANNING_FAILED)
 
 
@@ -315,10 +323,13 @@ def run(
         for flag, value in (("--seed", seed), ("--until", last))
         if value is not None
     ) + (" --allow-outside" if allow_outside else "")
-    hint = f"r2op run {file} --resume {log} --log NEW.mcap{again}"
+    resume_with = f"r2op run {file} --resume {log} --log NEW.mcap{again}"
     errors.print(f"[bold red]stopped:[/] {escape(outcome.message or '')}")
+    planner_hint = next((r.hint for r in outcome.records if r.hint), None)
+    if planner_hint is not None:
+        errors.print(f"  [bold]hint:[/] {escape(planner_hint)}", soft_wrap=True)
     if done is not None:
-        errors.print(f"completed up to {done.name!r}; to continue: {hint}")
+        errors.print(f"completed up to {done.name!r}; to continue: {resume_with}")
     codes = {
         "planning_failed": ExitCode.PLANNING_FAILED,
         "interrupted": ExitCode.TERMINATED if terminated else ExitCode.INTERRUPTED,

@@ -224,8 +224,7 @@ def finish(
             worst_p,
             worst_o,
         )
-    velocities = np.array([space.velocity(x, xd) for x, xd in zip(xs, timed.xdot, strict=True)])
-    trajectory = Trajectory(timed.times, qs, velocities, robot.joint_names)
+    trajectory = Trajectory(timed.times, qs, space.velocities(xs, timed.xdot), robot.joint_names)
     return Finished(
         trajectory,
         tuple(waypoints),

@@ -121,7 +121,7 @@ def sample_goals(
     last_reason = None
     iterations = 0
     tried = 0
-    reported = 0
+    colliding: list[FloatArray] = []  # solutions whose pairs a failure reports
     collided: FloatArray | None = None  # a colliding solution to seed near, once
     turn = 0  # position in the cycle of seed kinds
     while tried < attempts and len(goals) < samples:
@@ -167,14 +167,16 @@ def sample_goals(
             last_reason = problem
             if problem == "collision":
                 collided = None if reseeded else x
-                if colliding_pairs is not None and reported < MAX_PAIR_REPORTS:
-                    reported += 1
-                    pairs.update(colliding_pairs(x))
+                if len(colliding) < MAX_PAIR_REPORTS:
+                    colliding.append(x)
             continue
         if any(np.max(np.abs(x - g)) < separation for g in goals):
             failures["duplicate"] += 1
             continue
         goals.append(x)
+    if not goals and colliding_pairs is not None:  # only a failure needs the pairs
+        for x in colliding:
+            pairs.update(colliding_pairs(x))
     scales = space.scales(1.0, 1.0)
     goals.sort(key=lambda g: float(np.max(np.abs(g - reference) / scales)))
     return GoalSampling(

@@ -61,7 +61,7 @@ def tree(robot: Robot) -> Tree:
     if cached is not None:
         return cached
     model = robot.model
-    parents, kinds, axes, placements, iq = [], [], [], [], []
+    parents, kinds, axes, placements, iq, iv = [], [], [], [], [], []
     for j in range(model.njoints):
         joint = model.joints[j]
         name = joint.shortname() if j else "universe"
@@ -81,10 +81,20 @@ def tree(robot: Robot) -> Tree:
         axes.append(np.array(axis, dtype=float))
         placements.append(np.array(model.jointPlacements[j].homogeneous))
         iq.append(int(model.idx_qs[j]) if j else -1)
+        iv.append(int(model.idx_vs[j]) if j else -1)
     frame_joints = [int(f.parentJoint) for f in model.frames]
     frame_placements = [np.array(f.placement.homogeneous) for f in model.frames]
     built = Tree(
-        parents, kinds, axes, placements, iq, frame_joints, frame_placements, int(model.nq)
+        parents,
+        kinds,
+        axes,
+        placements,
+        iq,
+        iv,
+        frame_joints,
+        frame_placements,
+        int(model.nq),
+        int(model.nv),
     )
     _trees[robot] = built
     return built

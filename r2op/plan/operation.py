@@ -47,6 +47,27 @@ DOCK_ORIENTATION_TOLERANCE = 0.02
 
 
 @dataclass(frozen=True)
+class PlanningTime:
+    """Where a subtask's planning time went [s, wall clock], summed over its segments.
+
+    Attributes:
+        goals: goal sampling.
+        search: the constrained search.
+        densification: shortcutting and densifying the searched path.
+        timing: time parameterisation, the sample checks and refinements.
+    """
+
+    goals: float = 0.0
+    search: float = 0.0
+    densification: float = 0.0
+    timing: float = 0.0
+
+    def as_dict(self) -> dict[str, float]:
+        """The four parts by name."""
+        return asdict(self)
+
+
+@dataclass(frozen=True)
 class SubtaskPlan:
     """The plan of one subtask.
 
@@ -61,6 +82,7 @@ class SubtaskPlan:
         end: the configuration it ends in.
         seconds: wall time spent planning it [s].
         message: why it failed.
+        hint: what the user could change, when the planner can tell (a failure's).
     """
 
     index: int
@@ -72,6 +94,18 @@ class SubtaskPlan:
     end: FloatArray
     seconds: float
     message: str | None = None
+    hint: str | None = None
+
+    @property
+    def time_split(self) -> PlanningTime:
+        """Its planning time by step (the rest of ``seconds``: resolving the world, checks)."""
+        stats = [r.stats for r in self.segments]
+        return PlanningTime(
+            sum(x.seconds_goals for x in stats),
+            sum(x.seconds_search for x in stats),
+            sum(x.seconds_densification for x in stats),
+            sum(x.seconds_timing for x in stats),
+        )
 
     @property
     def worst_violation(self) -> tuple[float, float]:
@@ -169,6 +203,7 @@ class SubtaskPlanner:
             end=end,
             seconds=time.perf_counter() - began,
             message=message,
+            hint=None if ok else next((r.hint for r in reversed(segments) if r.hint), None),
         )
 
     def apply(self, subtask: CompiledSubtask, state: WorldState, q: FloatArray) -> WorldState:
@@ -425,11 +460,12 @@ def _skipped(subtask: CompiledSubtask, q: FloatArray) -> SubtaskPlan:
     return SubtaskPlan(subtask.index, subtask.name, subtask.kind, "skipped", (), q, q, 0.0)
 
 
-def plan_json(result: OperationPlan) -> str:
+def plan_json(result: OperationPlan, *, timing: bool = True) -> str:
     """:func:`plan_data` as JSON text: nested objects indented, each row of numbers (a
-    trajectory sample) on one line — deterministic, diffable, and written by the C encoder
-    (a CTB plan of 20 MB took 2 s indented value by value)."""
-    return _json(plan_data(result), "") + "\n"
+    trajectory sample) on one line — diffable, and written by the C encoder (a CTB plan of
+    20 MB took 2 s indented value by value). Without ``timing`` the text is deterministic:
+    byte-identical for the same operation and seed."""
+    return _json(plan_data(result, timing=timing), "") + "\n"
 
 
 def _json(value: Any, indent: str) -> str:
@@ -442,8 +478,9 @@ def _json(value: Any, indent: str) -> str:
     return json.dumps(value, separators=(", ", ": "))
 
 
-def plan_data(result: OperationPlan) -> dict[str, Any]:
-    """The plan as JSON-ready data: per subtask, its outcome, statistics and trajectories."""
+def plan_data(result: OperationPlan, *, timing: bool = True) -> dict[str, Any]:
+    """The plan as JSON-ready data: per subtask, its outcome, statistics and trajectories;
+    with ``timing``, also the wall time of each subtask and of each segment's steps [s]."""
     subtasks = []
     for s in result.subtasks:
         entry: dict[str, Any] = {
@@ -454,14 +491,28 @@ def plan_data(result: OperationPlan) -> dict[str, Any]:
         }
         if s.message is not None:
             entry["message"] = s.message
-        entry["segments"] = [
-            {
+        if timing:
+            entry["seconds"] = s.seconds
+        segments = []
+        for r in s.segments:
+            segment: dict[str, Any] = {
                 "status": r.status,
                 "message": r.message,
                 "stats": {k: v for k, v in asdict(r.stats).items() if not k.startswith("seconds")},
-                "trajectory": None if r.trajectory is None else r.trajectory.to_dict(),
             }
-            for r in s.segments
-        ]
+            if r.hint is not None:
+                segment["hint"] = r.hint
+            if timing:
+                stats = r.stats
+                segment["timing"] = {
+                    "total": stats.seconds_total,
+                    "goals": stats.seconds_goals,
+                    "search": stats.seconds_search,
+                    "densification": stats.seconds_densification,
+                    "timing": stats.seconds_timing,
+                }
+            segment["trajectory"] = None if r.trajectory is None else r.trajectory.to_dict()
+            segments.append(segment)
+        entry["segments"] = segments
         subtasks.append(entry)
     return {"operation": result.name, "ok": result.ok, "subtasks": subtasks}

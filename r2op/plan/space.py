@@ -128,11 +128,12 @@ class AmbientSpace:
             out[3:6, 3:6] = pin.Jexp3(np.asarray(x[3:6], dtype=float))
         return out
 
-    def velocity(self, x: FloatArray, xdot: FloatArray) -> FloatArray:
-        """The pinocchio velocity (nv,) of moving along ``xdot`` at ``x``."""
-        v = np.zeros(self.robot.nv)
-        v[self.velocity_columns] = self.ambient_jacobian(x) @ xdot
-        return v
+    def velocities(self, xs: FloatArray, xdots: FloatArray) -> FloatArray:
+        """The pinocchio velocities (N × nv) of moving along ``xdots`` at ``xs`` (N × dim)."""
+        out: FloatArray = self.kernel.velocities(
+            np.asarray(xs, dtype=float), np.asarray(xdots, dtype=float)
+        )
+        return out
 
     # ------------------------------------------------------------------------- metrics
 

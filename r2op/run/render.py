@@ -15,7 +15,8 @@ if TYPE_CHECKING:
 
 
 def run_table(result: RunResult) -> Table:
-    """Per subtask: status, planning time, robot time, worst measured path-stack violation.
+    """Per subtask: status, planning time and its split into goal sampling, search,
+    densification and timing [s, wall], robot time, worst measured path-stack violation.
 
     The title gives the wall time of planning and of execution (with its checks and logging)
     and how much faster than real time execution ran.
@@ -33,6 +34,7 @@ def run_table(result: RunResult) -> Table:
         "subtask",
         "status",
         "planning \\[s]",
+        "goals/search/dens./timing \\[s]",
         "executed \\[s]",
         "worst measured \\[mm, mrad]",
         "message",
@@ -48,6 +50,12 @@ def run_table(result: RunResult) -> Table:
             r.name,
             f"[{colour}]{r.status}[/]",
             f"{r.plan_seconds:.2f}" if r.status != "skipped" else "",
+            (
+                f"{r.planning.goals:.2f}/{r.planning.search:.2f}/"
+                f"{r.planning.densification:.2f}/{r.planning.timing:.2f}"
+                if r.status != "skipped" and r.plan_seconds > 0
+                else ""
+            ),
             f"{r.executed_seconds:.1f}" if r.status != "skipped" else "",
             f"{r.worst_position * 1e3:.2f}, {r.worst_orientation * 1e3:.2f}"
             if r.status not in ("skipped", "planning_failed")

@@ -26,7 +26,7 @@ from r2op.compile.output import to_json
 from r2op.compile.stacks import resolve_effector
 from r2op.errors import R2opError
 from r2op.plan.constraints import BoundConstraint, bind
-from r2op.plan.operation import SubtaskPlanner, acm_of
+from r2op.plan.operation import PlanningTime, SubtaskPlan, SubtaskPlanner, acm_of
 from r2op.plan.planner import PlannerOptions
 from r2op.plan.resolve import resolve_stack
 from r2op.robot.collision import Box, Capsule, Cylinder, Sphere, robot_shape
@@ -85,6 +85,9 @@ class SubtaskRecord:
         worst_position: worst path-stack position violation on the measured samples [m].
         worst_orientation: the same for orientation [rad].
         message: why it failed.
+        planning: where the planning time went (goal sampling, search, densification,
+            timing).
+        hint: what the user could change, for a planning failure the planner could explain.
     """
 
     index: int
@@ -97,6 +100,8 @@ class SubtaskRecord:
     worst_orientation: float = 0.0
     message: str | None = None
     execution_wall_seconds: float = 0.0
+    planning: PlanningTime = field(default_factory=PlanningTime)
+    hint: str | None = None
 
 
 @dataclass(frozen=True)
@@ -430,6 +435,19 @@ class Runner:
             writer.write_subtask(clock, subtask.name, subtask.index, "start", "running")
         self._report(subtask, "planning")
         plan = self.planner.plan_subtask(subtask, state)
+        record, state = self._follow(plan, subtask, state, backend, writer)
+        return replace(record, planning=plan.time_split, hint=plan.hint), state
+
+    def _follow(
+        self,
+        plan: SubtaskPlan,
+        subtask: CompiledSubtask,
+        state: WorldState,
+        backend: Backend,
+        writer: RunLogWriter | None,
+    ) -> tuple[SubtaskRecord, WorldState]:
+        """Execute ``subtask``'s plan (or record why it has none) and act."""
+        clock = backend.state().time
         if plan.outcome != "ok":
             record = SubtaskRecord(
                 subtask.index,

@@ -78,17 +78,28 @@ def test_resuming_from_a_file_that_is_not_a_log_is_a_usage_error(tmp_path: Path)
 
 
 def test_plan_output_is_byte_identical_across_runs_and_reads_back(tmp_path: Path) -> None:
-    """``plan -o``: the same operation and seed give the same file; trajectories load."""
+    """``plan -o --no-timing``: the same operation and seed give the same file; trajectories
+    load. Without ``--no-timing`` the file also holds each step's wall time, and is otherwise
+    the same."""
     from r2op.run.trajectory import Trajectory
 
     operation = REPO / "operations" / "first_reach.yaml"
-    first, second = tmp_path / "a.json", tmp_path / "b.json"
+    first, second, timed = tmp_path / "a.json", tmp_path / "b.json", tmp_path / "t.json"
     for out in (first, second):
-        done = r2op("plan", operation, "-o", out)
+        done = r2op("plan", operation, "-o", out, "--no-timing")
         assert done.returncode == 0, done.stderr
+    assert r2op("plan", operation, "-o", timed).returncode == 0
     text = first.read_text()
     assert text == second.read_text()
     data = json.loads(text)
+    with_times = json.loads(timed.read_text())
+    for subtask in with_times["subtasks"]:
+        assert subtask.pop("seconds") > 0
+        for segment in subtask["segments"]:
+            timing = segment.pop("timing")
+            assert set(timing) == {"total", "goals", "search", "densification", "timing"}
+            assert timing["total"] >= timing["goals"] + timing["search"] + timing["timing"]
+    assert with_times == data
     segments = [g for s in data["subtasks"] for g in s["segments"]]
     assert segments and all(g["status"] == "ok" for g in segments)
     for segment in segments:

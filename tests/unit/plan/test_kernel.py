@@ -199,3 +199,19 @@ def test_the_committed_stub_is_the_generated_one(tmp_path: Path) -> None:
         check=True,
     )
     assert out.read_text() == (ROOT / "r2op/plan/_kernel.pyi").read_text()
+
+
+def test_velocities_are_the_chart_applied_to_the_rates(r2: Robot) -> None:
+    """Pinocchio velocities of moving along ẋ: the ambient chart's Jacobian times ẋ."""
+    rng = np.random.default_rng(2)
+    start = r2.random_configuration(rng, pin.SE3.Random())
+    space = AmbientSpace(r2, start, r2.group("right_leg"), floating_base=True)
+    xs = space.to_x(start) + rng.normal(0, 0.4, (6, space.dimension))
+    xdots = rng.normal(0, 1.0, xs.shape)
+    for x, xdot, v in zip(xs, xdots, space.velocities(xs, xdots), strict=True):
+        expected = np.zeros(r2.nv)
+        expected[space.velocity_columns] = space.ambient_jacobian(x) @ xdot
+        np.testing.assert_allclose(v, expected, atol=1e-12)
+        step = 1e-7  # the velocity integrates to the configuration at x + ẋ dt
+        moved = pin.integrate(r2.model, space.to_q(x), v * step)
+        np.testing.assert_allclose(moved, space.to_q(x + xdot * step), atol=1e-11)

@@ -83,7 +83,8 @@ def test_velocity_matches_the_configuration_derivative(r2: Robot) -> None:
     xdot = rng.normal(0, 1.0, space.dimension)
     h = 1e-6
     numeric = pin.difference(r2.model, space.to_q(x), space.to_q(x + h * xdot)) / h
-    np.testing.assert_allclose(space.velocity(x, xdot), numeric, atol=1e-5)
+    (velocity,) = space.velocities(x[None, :], xdot[None, :])
+    np.testing.assert_allclose(velocity, numeric, atol=1e-5)
 
 
 def test_nearest_equivalent_angle(r2: Robot) -> None:
