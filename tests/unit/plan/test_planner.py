@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from benchmarks.planning import argos_step, carry, right_palm, tilted
+from benchmarks.planning import WAIST, argos_step, carry, right_palm, tilted
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
 from r2op.plan.planner import PlannerOptions, PlanningProblem, PlanResult, plan
 from r2op.robot.kinematics import Kinematics
@@ -220,14 +220,29 @@ def test_start_in_collision_and_unreachable_goals_are_data(planar3: Robot) -> No
     assert "far away" in (result.message or "")
 
 
-def test_a_walled_goal_times_out(planar3: Robot) -> None:
-    problem = _planar_problem(planar3, heading=False)
-
+def _walled(problem: PlanningProblem) -> PlanningProblem:
     def walled(q: np.ndarray) -> bool:  # joint1 may not cross 0.3 rad
         return _free(q) and not (0.25 < q[BASE_NQ] < 0.35)
 
-    result = plan(replace(problem, is_valid=walled), PlannerOptions(time_limit=0.3))
+    return replace(problem, is_valid=walled)
+
+
+def test_a_walled_goal_stops_at_the_iteration_budget(planar3: Robot) -> None:
+    problem = _walled(_planar_problem(planar3, heading=False))
+    options = PlannerOptions(search_iterations=400, searches_after_gaps=0, time_limit=1e6)
+    result = plan(problem, options)
     assert result.status == "timeout" and result.detail["tree_states"] > 2
+    assert "budget of 400 iterations" in (result.message or "")
+    assert result.stats.search_iterations == 400 and not result.detail["time_limit_fired"]
+    again = plan(problem, options)  # the budget, not the clock, decided where it stopped
+    assert again.detail["tree_states"] == result.detail["tree_states"]
+
+
+def test_the_time_limit_is_a_safety_net_that_says_it_fired(planar3: Robot) -> None:
+    problem = _walled(_planar_problem(planar3, heading=False))
+    result = plan(problem, PlannerOptions(search_iterations=10**9, time_limit=0.0))
+    assert result.status == "timeout" and result.detail["time_limit_fired"]
+    assert "time limit" in (result.message or "") and "safety net" in (result.message or "")
 
 
 def test_joint_goal_and_a_satisfied_goal(planar3: Robot) -> None:
@@ -242,6 +257,68 @@ def test_joint_goal_and_a_satisfied_goal(planar3: Robot) -> None:
     result = plan(here, PlannerOptions())
     assert result.status == "ok" and len(result.waypoints) == 1
     assert result.trajectory is not None and result.trajectory.duration == 0.0
+
+
+def _digest(result: PlanResult) -> str:
+    assert result.status == "ok" and result.trajectory is not None, result.message
+    data = result.waypoints.tobytes() + result.trajectory.q.tobytes()
+    return hashlib.sha256(data).hexdigest()
+
+
+def test_a_plan_does_not_depend_on_what_ran_before(planar3: Robot, r2: Robot) -> None:
+    """Plan A, then B, then A again in one process: A's plans are byte-identical."""
+    a = _planar_problem(planar3, heading=False)
+    b = argos_step(r2)
+    first = _digest(plan(a, PlannerOptions(seed=4)))
+    _digest(plan(b, PlannerOptions(seed=9)))
+    _digest(plan(a, PlannerOptions(seed=5)))
+    assert _digest(plan(a, PlannerOptions(seed=4))) == first
+
+
+def test_a_start_in_collision_names_its_pairs_and_the_acm_line(r2: Robot) -> None:
+    from r2op.robot.collision import Box, CollisionWorld, SceneObject
+
+    problem = right_palm(r2)
+    kin = Kinematics(r2)
+    kin.update(problem.start)
+    crate = SceneObject("crate", kin.pose(WAIST), (Box((0.2, 0.2, 0.2)),))
+    world = CollisionWorld(r2, [crate])
+    blocked = replace(
+        problem, is_valid=lambda q: not world.in_collision(q), contacts=world.contacts
+    )
+    result = plan(blocked, PlannerOptions())
+    assert result.status == "start_invalid"
+    assert result.message is not None and result.message.startswith("start is in collision: ")
+    assert "crate" in result.message and " cm" in result.message
+    assert result.hint is not None and "acm: {allow: [[" in result.hint
+    assert "[crate, r2/waist_center]" in result.hint
+    pairs = result.detail["collisions"]
+    assert pairs and all(depth > 0 for _, _, depth in pairs)
+
+
+def test_goals_that_collide_name_the_pairs_hit_most(planar3: Robot) -> None:
+    """Every goal posture collides (something sits on the goal): the failure counts the
+    colliding solutions, names the pairs they hit and hints at the ACM line."""
+    from r2op.robot.collision import Contact
+
+    problem = _planar_problem(planar3, heading=False)
+    goal = problem.goal_globals[-1].target[:3, 3]
+    kin = Kinematics(planar3)
+
+    def tip_clear(q: np.ndarray) -> bool:
+        kin.update(q)
+        return bool(np.linalg.norm(kin.pose("tip")[:3, 3] - goal) > 0.05)
+
+    blocked = replace(
+        problem,
+        is_valid=lambda q: _free(q) and tip_clear(q),
+        contacts=lambda q: [Contact("link3", "box", 0.01)],
+    )
+    result = plan(blocked, PlannerOptions(goal_attempts=6))
+    assert result.status == "no_goal", result.message
+    assert "6 solutions collided (most often link3–box ×6)" in (result.message or "")
+    assert result.detail["collisions"] == {"link3–box": 6}
+    assert result.hint is not None and "[link3, box]" in result.hint
 
 
 def digest(seed: int) -> str:

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
@@ -108,7 +106,7 @@ def test_a_final_rule_over_everything_decides_every_non_disabled_pair(
     assert acm.forbid("*", "*").allowed(a, b) == is_disabled
 
 
-def test_resolving_all_pairs_of_a_robot_sized_world_takes_milliseconds() -> None:
+def test_patterns_resolve_over_a_robot_sized_world() -> None:
     names = [f"r2/link_{i}" for i in range(70)] + [f"object_{i}" for i in range(30)]
     disabled_pairs = [(names[i], names[i + 1]) for i in range(0, 68)]
     acm = (
@@ -117,9 +115,6 @@ def test_resolving_all_pairs_of_a_robot_sized_world_takes_milliseconds() -> None
         .forbid("object_12", "*")
         .allow("object_2?", "object_*")
     )
-    start = time.perf_counter()
     matrix = acm.matrix(names)
-    elapsed = time.perf_counter() - start
     assert matrix[names.index("object_15"), names.index("r2/link_3")]
     assert not matrix[names.index("object_12"), names.index("r2/link_3")]
-    assert elapsed < 0.05

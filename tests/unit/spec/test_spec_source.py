@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -176,15 +175,14 @@ def test_complex_keys_are_refused() -> None:
     assert problems("? [1, 2]\n: x\n") == [(1, 3, "Y010")]
 
 
-def test_billion_laughs_is_refused_quickly() -> None:
+def test_billion_laughs_is_refused_at_the_node_limit() -> None:
+    """The expansion stops at the 100,000-node cap (work bounded by nodes, not seconds)."""
     lines = ['l0: &l0 ["lol","lol","lol","lol","lol","lol","lol","lol","lol"]']
     for level in range(1, 10):
         previous = ", ".join([f"*l{level - 1}"] * 9)
         lines.append(f"l{level}: &l{level} [{previous}]")
     text = "\n".join(lines) + "\n"
-    started = time.perf_counter()
     found = problems(text)
-    assert time.perf_counter() - started < 1.0
     assert [code for *_, code in found] == ["Y004"]
     assert found[0][0] == 6  # the first line whose aliases cross 100,000 nodes
 
