@@ -99,6 +99,7 @@ def finish(
     project: Project,
     is_valid: ValidQ | None,
     sampled: BoundStack,
+    collisions: Callable[[FloatArray], npt.NDArray[np.bool_]] | None = None,
     at_start: tuple[float, float],
     allowance: tuple[float, float],
     keep_first: bool,
@@ -111,6 +112,8 @@ def finish(
         space: the subtask's ambient space.
         project: a point on the path stack near ``x``, or ``None``.
         is_valid: the collision check of a configuration ``q`` (``None`` = none).
+        collisions: the batch form of the check for the samples (N × nq → True where in
+            collision); ``None`` = ``is_valid`` sample by sample.
         sampled: the path constraints the moving coordinates can change; every sample is
             checked against them.
         at_start: the worst (position, orientation) violation of the whole path stack at the
@@ -185,7 +188,10 @@ def finish(
         positions, orientations = sampled.worst_many(xs)
         worst_p = max(at_start[0], float(positions.max(initial=0.0)))
         worst_o = max(at_start[1], float(orientations.max(initial=0.0)))
-        collides = np.array([is_valid is not None and not is_valid(q) for q in qs], bool)
+        if collisions is not None:
+            collides = np.asarray(collisions(qs), dtype=bool)
+        else:
+            collides = np.array([is_valid is not None and not is_valid(q) for q in qs], bool)
         violated = (positions > allowance[0]) | (orientations > allowance[1]) | collides
         bad = np.flatnonzero(violated)
         samples_checked += len(xs)

@@ -299,6 +299,7 @@ class SubtaskPlanner:
             goal_relatives=goal_r,
             joint_goal=subtask.joint_goal,
             is_valid=lambda q: not world.in_collision(q),
+            collisions=world.collisions,
             contacts=world.contacts,
             workspace=self._workspace(subtask, state),
             name=subtask.name,

@@ -79,6 +79,8 @@ class PlanningProblem:
         goal_globals, goal_relatives: the sorted goal stack (path stack + goal constraints).
         joint_goal: joint angles [rad] the goal must have, instead of or besides pose goals.
         is_valid: collision check of a configuration (ACM, attached objects); ``None`` = none.
+        collisions: the same check of many configurations (N × nq → N verdicts, True = in
+            collision), for the trajectory samples; ``None`` = ``is_valid`` one at a time.
         contacts: the pairs in contact at a configuration, deepest first (for diagnostics).
         workspace: base position bounds (lower, upper) in the world [m].
         name: the subtask, for messages.
@@ -94,6 +96,7 @@ class PlanningProblem:
     goal_relatives: tuple[PoseConstraint, ...] = ()
     joint_goal: Mapping[str, float] | None = None
     is_valid: Callable[[FloatArray], bool] | None = None
+    collisions: Callable[[FloatArray], npt.NDArray[np.bool_]] | None = None
     contacts: Callable[[FloatArray], Sequence[Contact]] | None = None
     workspace: tuple[FloatArray, FloatArray] | None = None
     name: str = ""
@@ -742,6 +745,7 @@ def _finished(subtask: _Subtask, points: list[FloatArray], search_waypoints: int
         space=space,
         project=project,
         is_valid=subtask.problem.is_valid,
+        collisions=subtask.problem.collisions,
         sampled=subtask.sampled,
         at_start=subtask.at_start,
         allowance=subtask.allowance,

@@ -17,6 +17,7 @@ Pairs between two static (world) objects are never checked: they cannot change.
 from __future__ import annotations
 
 import dataclasses
+import os
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,6 +34,19 @@ from r2op.robot.model import Robot
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
+
+
+BATCH_THREADS = 4
+"""Most threads a batch check (:meth:`CollisionWorld.collisions`) uses."""
+
+
+def _threads() -> int:
+    """Threads for batch checks: the cores this process may use, at most BATCH_THREADS."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(BATCH_THREADS, cores))
 
 
 class CollisionWorldError(R2opError):
@@ -442,6 +456,8 @@ class CollisionWorld:
             if self._broad_phase
             else None
         )
+        self._pool: pin.BroadPhaseManagerPool_DynamicAABBTreeCollisionManager | None = None
+        self._pool_synced = False
         for name in self._attached:
             self._place(name)
         self._activate()
@@ -462,6 +478,7 @@ class CollisionWorld:
             geometry.parentJoint = joint
             geometry.parentFrame = frame_id
             geometry.placement = _se3(base @ shape_pose)
+        self._pool_synced = False
 
     def _activate(self) -> None:
         """Check exactly the pairs the ACM (with attached objects' allowances) enables."""
@@ -483,6 +500,7 @@ class CollisionWorld:
         active[first[self._active], second[self._active]] = True
         self._active_matrix = active
         self._geom_data.setActiveCollisionPairs(self._geom_model, active, True)
+        self._pool_synced = False
         if self._diag_data is not None:
             self._diag_data.setActiveCollisionPairs(self._geom_model, active, True)
 
@@ -624,6 +642,29 @@ class CollisionWorld:
                 self._model, self._data, self._geom_model, self._geom_data, q, True
             )
         )
+
+    def collisions(self, qs: FloatArray) -> npt.NDArray[np.bool_]:
+        """Whether each of the N configurations ``qs`` (N × nq) is in collision, as
+        :meth:`in_collision` says, checked in a batch by pinocchio's threads (one per core,
+        at most :data:`BATCH_THREADS`; about 2× faster than one at a time on two cores)."""
+        qs = np.asarray(qs, dtype=float).reshape(-1, self._model.nq)
+        if self._manager is None or len(qs) < 2:
+            return np.array([self.in_collision(q) for q in qs], dtype=bool)
+        if self._pool is None:
+            self._pool = pin.BroadPhaseManagerPool_DynamicAABBTreeCollisionManager(
+                self._model, self._geom_model, _threads()
+            )
+            self._pool_synced = False
+        if not self._pool_synced:  # the pool's geometry and data are copies: bring them up
+            objects = [index for geoms in self._object_geoms.values() for index, _ in geoms]
+            if objects:
+                self._pool.sync(self._geom_model, pin.StdVec_Index(objects))
+            self._pool.update(self._geom_data)
+            self._pool_synced = True
+        result = pin.computeCollisionsInParallel(
+            self._pool.size(), self._pool, np.asfortranarray(qs.T), True, False
+        )
+        return np.asarray(result, dtype=bool)
 
     def contacts(self, q: FloatArray) -> list[Contact]:
         """Every pair of bodies in contact at ``q``, deepest first (for diagnostics).

@@ -308,3 +308,32 @@ def test_a_moved_object_is_checked_where_it_now_is(r2: Robot, ready: np.ndarray)
     world.attach("box", "r2/left_palm", ready, touch_links=[HAND])
     with pytest.raises(CollisionWorldError, match="attached"):
         world.move_object("box", _at(centre))
+
+
+def test_batch_checks_agree_with_one_at_a_time_through_edits(r2: Robot, ready: np.ndarray) -> None:
+    """The threaded batch check gives :meth:`in_collision`'s verdicts, after ACM changes,
+    attaching, moving and detaching objects (its pool holds copies it must keep in step)."""
+    rng = np.random.default_rng(8)
+    centre = _palm_centre(r2, ready)
+    world = CollisionWorld(r2, [_box_at("tool", centre, side=0.03), _box_at("crate", centre)])
+    qs = np.repeat(ready[None, :], 80, axis=0)
+    qs[:, 7:] = np.clip(qs[:, 7:] + rng.uniform(-0.4, 0.4, (80, r2.nv - 6)), r2.lower, r2.upper)
+
+    def agree() -> list[bool]:
+        one_by_one = [world.in_collision(q) for q in qs]
+        assert world.collisions(qs).tolist() == one_by_one
+        return one_by_one
+
+    agree()
+    world.set_acm(world.acm.allow("crate", HAND))
+    agree()
+    world.attach("tool", "r2/left_palm", ready, touch_links=[HAND])
+    attached = agree()
+    kin = Kinematics(r2)
+    kin.update(ready)
+    world.move_object("crate", _at(kin.pose("r2/waist_center")[:3, 3]))  # into the torso
+    moved = agree()
+    world.detach("tool", ready)
+    agree()
+    assert any(attached) and not all(attached) and all(moved)
+    assert world.collisions(qs[:1]).tolist() == [world.in_collision(qs[0])]
