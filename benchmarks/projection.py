@@ -1,6 +1,17 @@
-"""Projection benchmark on R2: the paper's staged hierarchy against one stacked level.
+"""Projection benchmark on R2: the kernel's cost in the search, and the staged hierarchy.
 
-Run: ``python benchmarks/projection.py [--trials N]``. For each stack, N problems are built
+Run: ``python benchmarks/projection.py [--trials N]``.
+
+**In the search** (the planner's hot loop): the path stacks of an ARGOS stance (left foot
+fixed, torso tilt held: two levels) and of a bimanual carry (both feet fixed, the left palm
+held relative to the right: three levels), each bound to its subtask's ambient space
+(:class:`r2op.plan.stack.BoundStack`), projected from the points a search projects: a state
+on the manifold moved by Gaussian noise of 0.05 rad (one geodesic step of ``delta``) and
+states drawn uniformly in the ambient box (the sampler's). The baseline, in the same process
+on the same points: the same stack as one level, projected by a damped Newton loop in numpy
+over :mod:`r2op.plan.constraints`' reference maths (what the planner did before the kernel).
+
+**Staged against one level**: for each goal-type stack, N problems are built
 around a known solution (the ``ready`` pose with 0.1 rad of noise; targets measured there, the
 right-palm goal moved by up to 3 cm) and projected from seeds that perturb the solution's joints
 by Gaussian noise σ. Each problem is solved twice in the same process, with the same seeds:
@@ -29,8 +40,10 @@ from pathlib import Path
 
 import numpy as np
 
-from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
-from r2op.plan.projection import ProjectionResult, Projector
+from r2op.plan.constraints import BoundConstraint, FrameRef, PoseConstraint, PositionVolume
+from r2op.plan.projection import ProjectionOptions, ProjectionResult, Projector
+from r2op.plan.space import AmbientSpace
+from r2op.plan.stack import BoundStack
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import BASE_NQ, Robot
 
@@ -154,11 +167,103 @@ def globals_held(
     return 100.0 * held / len(cases)
 
 
+def _numpy_project(
+    robot: Robot, space: AmbientSpace, stack: list[PoseConstraint], x: np.ndarray
+) -> tuple[bool, np.ndarray]:
+    """The baseline: damped Newton on the stacked residual, reference maths in numpy."""
+    kin = Kinematics(robot)
+    bound = [BoundConstraint(robot, c) for c in stack]
+    for _ in range(60):
+        q = space.to_q(x)
+        kin.update_jacobians(q)
+        evaluations = [b.evaluate(kin) for b in bound]
+        if all(
+            e.position_violation <= 1e-5 and e.orientation_violation <= 1e-5 for e in evaluations
+        ):
+            return True, x
+        error = np.concatenate([e.error for e in evaluations])
+        jac = np.vstack([e.jacobian for e in evaluations if e.jacobian is not None])
+        jac = jac[:, space.velocity_columns] @ space.ambient_jacobian(x)
+        step = jac.T @ np.linalg.solve(jac @ jac.T + 1e-6 * np.eye(len(error)), error)
+        peak = float(np.max(np.abs(step)))
+        x = np.clip(x + step * min(1.0, 0.5 / peak), space.lower, space.upper)
+    return False, x
+
+
+def search_rows(robot: Robot, trials: int) -> None:
+    """The kernel's projection where the search makes it, against the numpy baseline."""
+    start = robot.configuration(pose="ready")
+    kin = Kinematics(robot)
+    kin.update(start)
+    gimbal = PoseConstraint(
+        "argos", FrameRef(WAIST), FrameRef(LF), kin.pose(WAIST, LF), None, [0.005, 0.005, np.inf]
+    )
+    hold = PoseConstraint(
+        "hold",
+        FrameRef(LP),
+        FrameRef(RP),
+        kin.pose(LP, RP),
+        PositionVolume.of_sphere(0.005),
+        np.full(3, 0.01),
+    )
+    cases = {
+        "ARGOS stance (2 levels)": (
+            robot.group("left_leg") + robot.group("torso"),
+            True,
+            [fixed(kin, LF)],
+            [gimbal],
+        ),
+        "bimanual carry (3 levels)": (
+            robot.group("upper_body"),
+            False,
+            [fixed(kin, LF), fixed(kin, RF)],
+            [hold],
+        ),
+    }
+    print(f"\nprojection in the search, {trials} points per row (median and p90 [ms])")
+    header = f"{'path stack':<26} {'from':<9} {'kernel':>16} {'numpy baseline':>16} {'ratio':>6}"
+    print(header)
+    print("-" * len(header))
+    rng = np.random.default_rng(5)
+    for name, (joints, floating, globals_, relatives) in cases.items():
+        space = AmbientSpace(robot, start, joints, floating)
+        stack = BoundStack(space, globals_, relatives, ProjectionOptions())
+        x0 = space.to_x(start)
+        joint = slice(space.offset, space.dimension)
+        near = [
+            x0 + np.r_[np.zeros(space.offset), rng.normal(0, 0.05, space.dimension - space.offset)]
+            for _ in range(trials)
+        ]
+        far = []
+        for _ in range(trials):
+            x = x0.copy()
+            x[joint] = rng.uniform(space.lower[joint], space.upper[joint])
+            far.append(x)
+        for label, points in (("near", near), ("uniform", far)):
+            points = [np.clip(p, space.lower, space.upper) for p in points]
+            mine, theirs, ok_mine, ok_theirs = [], [], 0, 0
+            for x in points:
+                began = time.perf_counter()
+                ok_mine += stack.project(x, rng).success
+                mine.append((time.perf_counter() - began) * 1e3)
+            for x in points[: max(trials // 4, 10)]:
+                began = time.perf_counter()
+                ok_theirs += _numpy_project(robot, space, [*globals_, *relatives], x)[0]
+                theirs.append((time.perf_counter() - began) * 1e3)
+            a, b = statistics.median(mine), statistics.median(theirs)
+            success = f"{100 * ok_mine / len(mine):.0f} % / {100 * ok_theirs / len(theirs):.0f} %"
+            print(
+                f"{name:<26} {label:<9} {a:>7.3f} / {np.percentile(mine, 90):>6.3f} "
+                f"{b:>7.2f} / {np.percentile(theirs, 90):>6.2f} {a / b:>6.3f}   success {success}"
+            )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trials", type=int, default=200)
     args = parser.parse_args()
     robot = Robot.load("r2c6")
+    search_rows(robot, max(args.trials, 100) * 5)
     projector = Projector.for_group(robot, "whole_body")
     warm = problems(robot, ctb, 0.1, 5, seed=99)
     measure(projector, warm, staged=True)

@@ -1,0 +1,45 @@
+"""Problems nobody here wrote or tuned for, through the real pipeline: random reachable
+whole-body reaches (generated in our model, with a seed the benchmark does not use) and the
+six public robowflex R2 walking steps (restated from their own figures)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from benchmarks.reach_suite import operation_text
+from benchmarks.robowflex_r2 import STEPS, write_operations
+from r2op.compile.compiler import compile_file
+from r2op.plan.operation import plan_operation
+from r2op.robot.model import Robot
+
+SEED = 2026  # the benchmark's problems use seed 0
+
+
+@pytest.fixture(scope="module")
+def r2() -> Robot:
+    return Robot.load("r2c6")
+
+
+def _plan(path: Path, robot: Robot, seed: int | None = None) -> tuple[str, str | None]:
+    result = compile_file(path)
+    assert result.compiled is not None, result.report.diagnostics
+    planned = plan_operation(result.compiled, result.report.load, robot, seed=seed)
+    (subtask,) = planned.subtasks
+    return subtask.outcome, subtask.message
+
+
+@pytest.mark.parametrize("index", range(8))
+def test_random_reachable_reaches_plan(tmp_path: Path, r2: Robot, index: int) -> None:
+    path = tmp_path / f"reach_{index}.yaml"
+    path.write_text(operation_text(index, SEED))
+    outcome, message = _plan(path, r2)
+    assert outcome == "ok", message
+
+
+@pytest.mark.parametrize("number", range(1, len(STEPS) + 1))
+def test_robowflex_walking_steps_plan(tmp_path: Path, r2: Robot, number: int) -> None:
+    path = write_operations(r2, tmp_path)[number - 1]
+    outcome, message = _plan(path, r2, seed=SEED)
+    assert outcome == "ok", message
