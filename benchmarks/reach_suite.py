@@ -221,10 +221,12 @@ def main() -> None:
     if args.baseline:
         good = [r.baseline[1] for r in rows if r.baseline is not None and r.baseline[0]]
         other = statistics.median(good) if good else float("nan")
+        part = statistics.median(r.split[0] + r.split[1] for r in ok) if ok else float("nan")
         print(
             f"plain OMPL: planned {len(good)}/{len(rows)}; median {other:.2f} s, "
-            f"p90 {_quantile(good, 0.9):.2f} s (goal sampling + search only); "
-            f"r2op / plain OMPL medians: {median / other:.2f}"
+            f"p90 {_quantile(good, 0.9):.2f} s (goal sampling + search only)\n"
+            f"r2op / plain OMPL medians: {median / other:.2f} in all, "
+            f"{part / other:.3f} on goal sampling + search ({part:.3f} s)"
         )
 
 

@@ -451,13 +451,15 @@ def write_operations(robot: Robot, folder: Path) -> list[Path]:
     return paths
 
 
-def ours(path: Path, robot: Robot, seed: int) -> tuple[bool, float]:
-    """r2op's plan of the step: (planned, seconds)."""
+def ours(path: Path, robot: Robot, seed: int) -> tuple[bool, float, float]:
+    """r2op's plan of the step: (planned, seconds in all, seconds of goal sampling and
+    search: the part the baseline also does)."""
     result = compile_file(path)
     assert result.compiled is not None, result.report
     planned = plan_operation(result.compiled, result.report.load, robot, seed=seed)
     subtask = planned.subtasks[0]
-    return subtask.outcome == "ok", subtask.seconds
+    split = subtask.time_split
+    return subtask.outcome == "ok", subtask.seconds, split.goals + split.search
 
 
 def problem_of(path: Path, robot: Robot) -> PlanningProblem:
@@ -486,7 +488,7 @@ def main() -> None:
     for number in numbers:
         path = paths[number - 1]
         problem = problem_of(path, robot)
-        mine: list[tuple[bool, float]] = []
+        mine: list[tuple[bool, float, float]] = []
         theirs: list[tuple[bool, float]] = []
         for seed in range(args.seeds):
             mine.append(ours(path, robot, seed))
@@ -494,15 +496,24 @@ def main() -> None:
                 theirs.append(baseline(problem, seed))
             print(f"step {number} seed {seed}: r2op {mine[-1]}  plain OMPL {theirs[-1:] or '-'}")
         rows.append((number, mine, theirs))
-    print(f"\n{'step':<6}{'r2op':>8}{'median s':>10}{'plain OMPL':>12}{'median s':>10}{'ratio':>8}")
+    print(
+        "\nmedians [s]: r2op in all, r2op's goal sampling + search, plain OMPL's (goal "
+        "sampling + search); ratios to plain OMPL"
+    )
+    print(
+        f"{'step':<6}{'r2op':>8}{'all':>7}{'g+s':>7}{'plain':>9}{'g+s':>7}"
+        f"{'all/plain':>11}{'g+s/plain':>11}"
+    )
     for number, mine, theirs in rows:
-        ok = [s for good, s in mine if good]
-        median = statistics.median(ok) if ok else float("nan")
-        line = f"{number:<6}{len(ok):>4}/{len(mine):<3}{median:>10.2f}"
+        ok = [(total, part) for good, total, part in mine if good]
+        total = statistics.median(t for t, _ in ok) if ok else float("nan")
+        part = statistics.median(p for _, p in ok) if ok else float("nan")
+        line = f"{number:<6}{len(ok):>4}/{len(mine):<3}{total:>7.3f}{part:>7.3f}"
         if theirs:
             good = [s for g, s in theirs if g]
             other = statistics.median(good) if good else float("nan")
-            line += f"{len(good):>8}/{len(theirs):<3}{other:>10.2f}{median / other:>8.2f}"
+            line += f"{len(good):>5}/{len(theirs):<3}{other:>7.3f}{total / other:>11.2f}"
+            line += f"{part / other:>11.3f}"
         print(line)
 
 
