@@ -14,14 +14,15 @@ extend it, e.g. one per compiled example subtask):
 * ``closed-chain`` — both feet fixed + ARGOS, the waist 8 cm forward; legs + waist, floating
   base: every path constraint is tight, so OMPL's tangent bundle can treat them as equations.
 
-Variants (same problems, same seeds): ``ours`` (r2op: sorted hierarchical projection in
-OMPL's ``ProjectedStateSpace``), ``newton`` (baseline: OMPL's own Newton projection on one
-stacked, unsorted constraint, as a MoveIt-style pipeline does), ``unsorted`` (ablation: our
-projection with the constraints in reversed order in one level), ``tangent`` (OMPL's
-``TangentBundleStateSpace`` with the path stack as equations; only meaningful on equality-like
-stacks). ``--timing`` compares toppra and ruckig on a 30-DoF, 50-waypoint path.
-Prints success %, median and p90 planning time [s] (goal sampling + search + smoothing +
-timing), and the search time alone. Results: docs/performance.md.
+Variants (same problems, same seeds): ``ours`` (r2op as it plans: a tight path stack as
+equations in OMPL's ``TangentBundleStateSpace``, any other through our sorted hierarchical
+projection in ``ProjectedStateSpace``), ``projected`` (always our projection), ``newton``
+(baseline: OMPL's own Newton projection on one stacked, unsorted constraint, as a
+MoveIt-style pipeline does), ``unsorted`` (ablation: our projection with the constraints in
+reversed order in one level), ``tangent`` (always the tangent bundle, the path stack as
+equations at the start). ``--timing`` compares toppra and ruckig on a 30-DoF, 50-waypoint
+path. Prints success %, median and p90 planning time [s] (goal sampling + search +
+densification + timing), and the search time alone. Results: docs/performance.md.
 """
 
 from __future__ import annotations
@@ -192,8 +193,9 @@ PROBLEMS: dict[str, Callable[[Robot], PlanningProblem]] = {
 }
 VARIANTS: dict[str, dict[str, object]] = {
     "ours": {},
+    "projected": {"space": "projected"},
     "newton": {"space": "newton"},
-    "unsorted": {"ordering": "single_level"},
+    "unsorted": {"space": "projected", "ordering": "single_level"},
     "tangent": {"space": "tangent_bundle"},
 }
 
