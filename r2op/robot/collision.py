@@ -38,6 +38,9 @@ IntArray = npt.NDArray[np.int64]
 
 BATCH_THREADS = 4
 """Most threads a batch check (:meth:`CollisionWorld.collisions`) uses."""
+POOL_WORTH = 1000
+"""Batches smaller than this are checked one at a time until the world has its thread pool:
+building the pool costs about as much as 900 checks of R2 (~34 ms)."""
 
 
 def _threads() -> int:
@@ -646,9 +649,11 @@ class CollisionWorld:
     def collisions(self, qs: FloatArray) -> npt.NDArray[np.bool_]:
         """Whether each of the N configurations ``qs`` (N × nq) is in collision, as
         :meth:`in_collision` says, checked in a batch by pinocchio's threads (one per core,
-        at most :data:`BATCH_THREADS`; about 2× faster than one at a time on two cores)."""
+        at most :data:`BATCH_THREADS`; 2.6× faster than one at a time on two cores, once the
+        world's pool is built: see :data:`POOL_WORTH`)."""
         qs = np.asarray(qs, dtype=float).reshape(-1, self._model.nq)
-        if self._manager is None or len(qs) < 2:
+        small = len(qs) < 2 or (self._pool is None and len(qs) < POOL_WORTH)
+        if self._manager is None or small:
             return np.array([self.in_collision(q) for q in qs], dtype=bool)
         if self._pool is None:
             self._pool = pin.BroadPhaseManagerPool_DynamicAABBTreeCollisionManager(

@@ -646,8 +646,9 @@ class PlannerOptions(Model):
 
     time_limit: Seconds | None = Field(
         default=None,
-        description="Planning time budget in seconds of one motion (of each waypoint), "
-        "shared equally by its attempts.",
+        description="Wall-time safety net in seconds on the searches of one motion (of each "
+        "waypoint), shared equally by its attempts. Planning stops on its iteration budgets; "
+        "a failure says when this limit fired instead.",
     )
     seed: Annotated[StrictInt, Field(ge=0)] | None = Field(
         default=None, description="Seed of the planner's random numbers, for reproducible plans."
@@ -655,7 +656,7 @@ class PlannerOptions(Model):
     attempts: Annotated[StrictInt, Field(ge=1)] | None = Field(
         default=None,
         description="How many times to plan, each with another seed and an equal share of "
-        "the time budget, before giving up (3 when not given).",
+        "the time limit, before giving up (3 when not given).",
     )
 
     def over(self, base: PlannerOptions) -> PlannerOptions:

@@ -316,8 +316,11 @@ def test_batch_checks_agree_with_one_at_a_time_through_edits(r2: Robot, ready: n
     rng = np.random.default_rng(8)
     centre = _palm_centre(r2, ready)
     world = CollisionWorld(r2, [_box_at("tool", centre, side=0.03), _box_at("crate", centre)])
-    qs = np.repeat(ready[None, :], 80, axis=0)
-    qs[:, 7:] = np.clip(qs[:, 7:] + rng.uniform(-0.4, 0.4, (80, r2.nv - 6)), r2.lower, r2.upper)
+    from r2op.robot.collision import POOL_WORTH
+
+    n = POOL_WORTH  # a batch that builds the thread pool
+    qs = np.repeat(ready[None, :], n, axis=0)
+    qs[:, 7:] = np.clip(qs[:, 7:] + rng.uniform(-0.4, 0.4, (n, r2.nv - 6)), r2.lower, r2.upper)
 
     def agree() -> list[bool]:
         one_by_one = [world.in_collision(q) for q in qs]
