@@ -217,24 +217,14 @@ def finish(
             break
         waypoints = refined
     seconds_timing = time.perf_counter() - began
-    if failure is not None:
-        return Finished(
-            None,
-            tuple(waypoints),
-            failure,
-            None,
-            seconds_densification,
-            seconds_timing,
-            samples_checked,
-            refinements,
-            worst_p,
-            worst_o,
-        )
-    trajectory = Trajectory(timed.times, qs, space.velocities(xs, timed.xdot), robot.joint_names)
+    trajectory = None
+    if failure is None:
+        velocities = space.velocities(xs, timed.xdot)
+        trajectory = Trajectory(timed.times, qs, velocities, robot.joint_names)
     return Finished(
         trajectory,
         tuple(waypoints),
-        None,
+        failure,
         None,
         seconds_densification,
         seconds_timing,

@@ -435,7 +435,7 @@ class Runner:
             writer.write_subtask(clock, subtask.name, subtask.index, "start", "running")
         self._report(subtask, "planning")
         plan = self.planner.plan_subtask(subtask, state)
-        record, state = self._follow(plan, subtask, state, backend, writer)
+        record, state = self._follow(plan, subtask, state, backend, writer, clock)
         return replace(record, planning=plan.time_split, hint=plan.hint), state
 
     def _follow(
@@ -445,9 +445,10 @@ class Runner:
         state: WorldState,
         backend: Backend,
         writer: RunLogWriter | None,
+        clock: float,
     ) -> tuple[SubtaskRecord, WorldState]:
-        """Execute ``subtask``'s plan (or record why it has none) and act."""
-        clock = backend.state().time
+        """Execute ``subtask``'s plan (or record why it has none, at robot time ``clock``)
+        and act."""
         if plan.outcome != "ok":
             record = SubtaskRecord(
                 subtask.index,

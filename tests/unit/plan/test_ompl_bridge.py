@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from r2op.plan.ompl_bridge import SearchOptions, search
+from r2op.plan.ompl_bridge import SearchOptions, SearchResult, search
 
 LOWER, UPPER = np.full(3, -2.0), np.full(3, 2.0)
 SOUTH, NORTH = np.array([0.0, 0.0, -1.0]), np.array([0.0, 0.0, 1.0])
@@ -57,38 +57,8 @@ def test_sphere_path_stays_on_the_manifold_and_valid(space: str) -> None:
         assert _valid(point)
 
 
-def test_an_unreachable_goal_stops_at_the_iteration_budget() -> None:
-    result = search(
-        LOWER,
-        UPPER,
-        SOUTH,
-        [NORTH],
-        function=_function,
-        codimension=1,
-        is_valid=lambda x: abs(x[2]) > 0.1,
-        project=_project,
-        options=SearchOptions(iterations=300, time_limit=600.0),
-    )
-    assert not result.solved and result.path == ()
-    assert result.iterations == 300 and not result.timed_out
-
-
-def test_the_time_limit_is_a_safety_net_that_says_it_fired() -> None:
-    result = search(
-        LOWER,
-        UPPER,
-        SOUTH,
-        [NORTH],
-        function=_function,
-        codimension=1,
-        is_valid=lambda x: abs(x[2]) > 0.1,
-        project=_project,
-        options=SearchOptions(iterations=10**9, time_limit=0.0),
-    )
-    assert not result.solved and result.timed_out
-
-
-def _sphere_path(seed: int) -> tuple[np.ndarray, ...]:
+def _north(options: SearchOptions, valid: object = _valid) -> SearchResult:
+    """A search from the south pole to the north pole on our projection."""
     return search(
         LOWER,
         UPPER,
@@ -96,17 +66,32 @@ def _sphere_path(seed: int) -> tuple[np.ndarray, ...]:
         [NORTH],
         function=_function,
         codimension=1,
-        is_valid=_valid,
+        is_valid=valid,  # type: ignore[arg-type]
         project=_project,
-        options=SearchOptions(seed=seed),
-    ).path
+        options=options,
+    )
+
+
+def _walled(x: np.ndarray) -> bool:
+    return abs(x[2]) > 0.1  # a band around the equator with no gap
+
+
+def test_an_unreachable_goal_stops_at_the_iteration_budget() -> None:
+    result = _north(SearchOptions(iterations=300, time_limit=600.0), _walled)
+    assert not result.solved and result.path == ()
+    assert result.iterations == 300 and not result.timed_out
+
+
+def test_the_time_limit_is_a_safety_net_that_says_it_fired() -> None:
+    result = _north(SearchOptions(iterations=10**9, time_limit=0.0), _walled)
+    assert not result.solved and result.timed_out
 
 
 def test_a_search_depends_only_on_its_seed() -> None:
     """Each search seeds OMPL itself: A, then B, then A again give A's path twice."""
-    first = _sphere_path(3)
-    other = _sphere_path(4)
-    again = _sphere_path(3)
+    first = _north(SearchOptions(seed=3)).path
+    other = _north(SearchOptions(seed=4)).path
+    again = _north(SearchOptions(seed=3)).path
     assert len(first) > 2
     assert np.array_equal(np.array(first), np.array(again))
     assert len(first) != len(other) or not np.array_equal(np.array(first), np.array(other))
