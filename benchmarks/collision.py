@@ -91,6 +91,35 @@ def reference_timings(folder: Path, configurations: list[np.ndarray], repeats: i
     print(f"  broad phase {broad:8.1f} µs")
 
 
+def batch_timings(robot: Robot, world: CollisionWorld, configurations: list[np.ndarray]) -> None:
+    """A trajectory's worth of samples (3,000 small steps about free configurations): one at
+    a time against one threaded batch (:meth:`CollisionWorld.collisions`), same process."""
+    rng = np.random.default_rng(2)
+    rows = []
+    for q in configurations[:3]:
+        steps = rng.normal(0.0, 0.002, (3000, robot.nq - BASE_NQ))
+        samples = np.repeat(q[None, :], 3000, axis=0)
+        samples[:, BASE_NQ:] = np.clip(samples[:, BASE_NQ:] + steps, robot.lower, robot.upper)
+        rows.append(samples)
+    fresh = CollisionWorld(robot)
+    start = time.perf_counter()
+    fresh.collisions(rows[0])  # builds the world's thread pool
+    first_ms = (time.perf_counter() - start) * 1e3
+    one, batch = [], []
+    for samples in rows:
+        start = time.perf_counter()
+        expected = [world.in_collision(q) for q in samples]
+        one.append((time.perf_counter() - start) * 1e3)
+        start = time.perf_counter()
+        assert fresh.collisions(samples).tolist() == expected
+        batch.append((time.perf_counter() - start) * 1e3)
+    a, b = statistics.median(one), statistics.median(batch)
+    print(
+        f"  3,000 samples: one at a time {a:.1f} ms, one threaded batch {b:.1f} ms "
+        f"(ratio {b / a:.2f}; the first batch of a world, building its pool: {first_ms:.1f} ms)"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=2000, help="timed calls per config")
@@ -124,6 +153,8 @@ def main() -> None:
         f"  world build incl. ACM resolution {build_ms:.1f} ms; set_acm "
         f"{median_us(lambda: world.set_acm(world.acm), 20) / 1e3:.1f} ms"
     )
+
+    batch_timings(robot, world, configurations)
 
     start = time.perf_counter()
     generate_disabled_pairs(robot, args.samples, seed=0)
