@@ -112,6 +112,42 @@ def shortcut(
     return out, attempts
 
 
+def shortcut_random(
+    path: Sequence[FloatArray],
+    project: Project,
+    is_valid: Valid,
+    scales: FloatArray,
+    rng: np.random.Generator,
+    *,
+    step: float,
+    max_attempts: int,
+) -> list[FloatArray]:
+    """Random constraint-aware shortcutting (as OMPL's ``PathSimplifier::shortcutPath``
+    does): connect two random waypoints ``i < j`` by :func:`connect` and keep the
+    connection where it is shorter than the path between them. Where the greedy
+    :func:`shortcut` could not join the ends, a detour often still has shorter chords.
+
+    Args:
+        path: ambient waypoints on the stack (typically densified).
+        rng: the only source of randomness.
+        step: normalised step of the connections.
+        max_attempts: connections tried.
+    """
+    points = list(path)
+    for _ in range(max_attempts):
+        if len(points) < 3:
+            break
+        i, j = sorted(int(k) for k in rng.choice(len(points), size=2, replace=False))
+        if j - i < 2:
+            continue
+        segment = connect(points[i], points[j], project, is_valid, scales, step=step)
+        if segment is None:
+            continue
+        if path_length(segment, scales) < path_length(points[i : j + 1], scales):
+            points = [*points[:i], *segment, *points[j + 1 :]]
+    return points
+
+
 @dataclass(frozen=True)
 class Densified:
     """The outcome of :func:`densify`.

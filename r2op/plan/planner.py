@@ -126,6 +126,8 @@ class PlannerOptions:
         resolution: largest joint / base-rotation change between final waypoints [rad].
         base_resolution: largest base translation between final waypoints [m].
         shortcut_attempts: connections tried by shortcutting (0 = none).
+        detour_attempts: random shortcuts tried when the densified path is still a detour
+            (longer than 1.3 × the straight distance between its ends; 0 = none).
         controller_rate: sampling rate of the trajectory [Hz].
         projection: options of the projections (path and goal stacks).
         start_tolerance: start violations (m, rad) removed by a tiny projected first move.
@@ -156,6 +158,7 @@ class PlannerOptions:
     resolution: float = 0.02
     base_resolution: float = 0.005
     shortcut_attempts: int = 12
+    detour_attempts: int = 30
     controller_rate: float = 500.0
     projection: ProjectionOptions = field(default_factory=ProjectionOptions)
     start_tolerance: tuple[float, float] = (1e-3, 1e-3)
@@ -750,11 +753,13 @@ def _finished(subtask: _Subtask, points: list[FloatArray], search_waypoints: int
         at_start=subtask.at_start,
         allowance=subtask.allowance,
         keep_first=subtask.start_projected,
+        rng=subtask.rng,
         options=FinishOptions(
             delta=options.delta,
             resolution=options.resolution,
             base_resolution=options.base_resolution,
             shortcut_attempts=options.shortcut_attempts,
+            detour_attempts=options.detour_attempts,
             controller_rate=options.controller_rate,
             max_refinements=options.max_refinements,
             timing=options.timing,

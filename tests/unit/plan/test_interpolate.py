@@ -76,3 +76,44 @@ def test_shortcut_keeps_the_path_when_blocked() -> None:
     detour = [_point(a) for a in (0.0, 0.5, 1.0)]
     out, attempts = shortcut(detour, _on_circle, lambda x: False, SCALES, step=2.0, max_attempts=5)
     assert attempts == 1 and len(out) == 3
+
+
+def test_random_shortcuts_cut_a_detour_and_keep_its_ends() -> None:
+    """A path that goes the long way round the circle (0 → 2.5 → 1.0 rad) is cut short by
+    random chords, every point on the circle; where a wall blocks the chords, it is not."""
+    from r2op.plan.interpolate import shortcut_random
+
+    detour = list(
+        densify([_point(0.0), _point(2.5), _point(1.0)], _on_circle, _free, SCALES).points
+    )
+    rng = np.random.default_rng(0)
+    shorter = shortcut_random(detour, _on_circle, _free, SCALES, rng, step=2.0, max_attempts=40)
+    assert path_length(shorter) < 0.6 * path_length(detour)
+    np.testing.assert_array_equal(shorter[0], detour[0])
+    np.testing.assert_array_equal(shorter[-1], detour[-1])
+    np.testing.assert_allclose(np.linalg.norm(np.asarray(shorter), axis=1), 1.0)
+
+    def walled(x: np.ndarray) -> bool:  # the short arc from 0 to 1 rad is blocked
+        return not (0.05 < math.atan2(x[1], x[0]) < 0.95)
+
+    round_the_back = [_point(a) for a in (0.0, -1.5, -3.0, 2.5, 1.0)]
+    long_way = list(densify(round_the_back, _on_circle, walled, SCALES).points)
+    assert all(walled(x) for x in long_way)
+    kept = shortcut_random(long_way, _on_circle, walled, SCALES, rng, step=2.0, max_attempts=40)
+    assert all(walled(x) for x in kept)
+    assert path_length(kept) <= path_length(long_way) + 1e-12
+
+
+def test_random_shortcuts_depend_only_on_their_generator() -> None:
+    from r2op.plan.interpolate import shortcut_random
+
+    detour = list(
+        densify([_point(0.0), _point(2.5), _point(1.0)], _on_circle, _free, SCALES).points
+    )
+    runs = [
+        shortcut_random(
+            detour, _on_circle, _free, SCALES, np.random.default_rng(7), step=2.0, max_attempts=10
+        )
+        for _ in range(2)
+    ]
+    assert np.array_equal(np.asarray(runs[0]), np.asarray(runs[1]))
