@@ -71,9 +71,9 @@ def tree(robot: Robot) -> Tree:
         elif name in _KINDS:
             kind = _KINDS[name]
         elif name in _REVOLUTE or name == "JointModelRevoluteUnaligned":
-            kind, axis = 2, _REVOLUTE.get(name) or tuple(joint.axis)
+            kind, axis = 2, _REVOLUTE.get(name) or tuple(joint.extract().axis)
         elif name in _PRISMATIC or name == "JointModelPrismaticUnaligned":
-            kind, axis = 3, _PRISMATIC.get(name) or tuple(joint.axis)
+            kind, axis = 3, _PRISMATIC.get(name) or tuple(joint.extract().axis)
         else:
             raise ValueError(f"joint {model.names[j]} is a {name}, which r2op cannot plan for")
         parents.append(int(model.parents[j]))

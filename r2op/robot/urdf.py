@@ -90,8 +90,9 @@ def read_urdf(path: Path) -> UrdfTree:
     except (OSError, ET.ParseError) as error:
         raise RobotDescriptionError(f"cannot read URDF {path}: {error}") from error
     try:
-        links = tuple(link.attrib["name"] for link in root.iter("link"))
-        joints = tuple(_joint(element) for element in root.iter("joint"))
+        # the robot's own links and joints: a <transmission> also holds <joint> elements
+        links = tuple(link.attrib["name"] for link in root.findall("link"))
+        joints = tuple(_joint(element) for element in root.findall("joint"))
     except (KeyError, ValueError, AttributeError) as error:
         raise RobotDescriptionError(f"malformed URDF {path}: {error}") from error
     children = {joint.child for joint in joints}
