@@ -201,7 +201,7 @@ NB_MODULE(_kernel, m) {
            nb::keep_alive<1, 2>())
       .def_rw("options", &Stack::options)
       .def_prop_ro("rows", &Stack::rows)
-      .def("project", &Stack::project, "x"_a, "seed"_a, nb::call_guard<nb::gil_scoped_release>())
+      .def("project", &Stack::project, "x"_a, "seed"_a)
       .def("function", &Stack::function, "x"_a, "equality"_a)
       .def("jacobian", &Stack::jacobian, "x"_a, "equality"_a)
       .def("function_into",
