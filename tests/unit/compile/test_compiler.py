@@ -128,3 +128,42 @@ def test_a_motion_with_nothing_holding_the_robot_is_a_diagnostic(tmp_path: Path)
     assert result.compiled is None
     (diagnostic,) = [d for d in result.diagnostics if d.code == UNGROUNDED]
     assert diagnostic.span is not None and diagnostic.span.line == 5
+
+
+@pytest.mark.parametrize(
+    ("relative_to", "root", "moves_legs"),
+    [
+        ("r2/waist_center", "r2/waist_center", False),  # the torso: an upper-body motion
+        ("world", "r2/waist_center", False),
+        ("r2/left_leg/gripper/tip", "r2/left_leg/gripper/tip", True),  # both ends of the body
+    ],
+)
+def test_a_palm_goal_relative_to_a_foot_moves_the_legs(
+    tmp_path: Path, relative_to: str, root: str, moves_legs: bool
+) -> None:
+    """A hand goal roots the motion at the torso unless it is relative to a frame outside
+    the upper body: a palm position in the foot's frame relates the two ends of the body."""
+    path = tmp_path / "reach.yaml"
+    path.write_text(
+        textwrap.dedent(f"""\
+        version: 1
+        name: reach
+        robot: r2c6
+        start: {{pose: stow, base: {{}}}}
+        subtasks:
+          - name: reach
+            fixed: [r2/left_leg/gripper/tip]
+            goal:
+              - frame: r2/right_palm
+                relative_to: {relative_to}
+                target: {{xyz: [0.5, 0.0, 0.5]}}
+                position: {{sphere: 0.02}}
+        """)
+    )
+    result = compile_file(path)
+    assert result.compiled is not None, [str(d) for d in result.diagnostics]
+    (subtask,) = result.compiled.subtasks
+    assert subtask.root is not None and subtask.root.root == root
+    legs = [j for j in subtask.root.joints if "/left_leg/" in j]
+    assert bool(legs) == moves_legs and subtask.root.floating_base == moves_legs
+    assert any(j.startswith("r2/right_arm/") for j in subtask.root.joints)
