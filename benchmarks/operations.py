@@ -1,8 +1,9 @@
 """Per-subtask planning time and success of the example operations over many seeds.
 
-Each seed plans the whole operation in a fresh process (OMPL's generator can be seeded once
-per process), with ``defaults.planner.seed`` replaced by the seed, and reports per subtask
-the success rate, the median and the 90th percentile of the planning time [s].
+Each seed plans the whole operation in a fresh process (what ``r2op plan`` costs, start-up
+of the collision world included; a plan no longer depends on the process's history), with
+``defaults.planner.seed`` replaced by the seed, and reports per subtask the success rate,
+the median and the 90th percentile of the planning time [s].
 
 Usage: ``python benchmarks/operations.py [--seeds 30] [OPERATION ...]``
 (default: every ``operations/*.yaml``).

@@ -1,9 +1,9 @@
 """Subtask planning benchmark on R2: success and planning time over seeds, with baselines.
 
 Run: ``python benchmarks/planning.py [--seeds N] [--problems a,b,c] [--variants ...]``.
-Each seed runs in the same process (OMPL's generator is seeded once; each run then continues
-its sequence), on the problems of :data:`PROBLEMS` (a list of named builders: add a builder to
-extend it, e.g. one per compiled example subtask):
+Each seed runs in the same process (each plan seeds its own generators, so a plan depends
+only on its problem and seed), on the problems of :data:`PROBLEMS` (a list of named
+builders: add a builder to extend it, e.g. one per compiled example subtask):
 
 * ``argos-step`` — left foot fixed (1 mm, 0.005 rad), ARGOS (waist tilt in the left foot's
   frame held to 0.005 rad, yaw free), the waist moved 15 cm forward (10 cm box); left leg +
