@@ -69,6 +69,18 @@ def argos(kin: Kinematics) -> PoseConstraint:
     )
 
 
+def bimanual_hold(kin: Kinematics) -> PoseConstraint:
+    """The left palm held where it is relative to the right one (5 mm, 0.01 rad)."""
+    return PoseConstraint(
+        "hold",
+        FrameRef(LP),
+        FrameRef(RP),
+        kin.pose(LP, RP),
+        PositionVolume.of_sphere(0.005),
+        np.full(3, 0.01),
+    )
+
+
 def moved(kin: Kinematics, link: str, shift: list[float], box: float, name: str) -> PoseConstraint:
     """``link``'s position moved by ``shift`` [m] in the world, in a box of edge ``box``."""
     target = kin.pose(link).copy()
@@ -123,14 +135,7 @@ def carry(robot: Robot) -> PlanningProblem:
     kin = Kinematics(robot)
     kin.update(start)
     feet = (fixed(kin, LF), fixed(kin, RF))
-    hold = PoseConstraint(
-        "hold",
-        FrameRef(LP),
-        FrameRef(RP),
-        kin.pose(LP, RP),
-        PositionVolume.of_sphere(0.005),
-        np.full(3, 0.01),
-    )
+    hold = bimanual_hold(kin)
     goal = moved(kin, RP, [0.06, 0.0, 0.08], 0.02, "right palm")
     return PlanningProblem(
         robot=robot,

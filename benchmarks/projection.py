@@ -48,7 +48,8 @@ from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import BASE_NQ, Robot
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from planning import fixed
+from planning import argos as argos_gimbal
+from planning import bimanual_hold, fixed
 
 LF, RF = "r2/left_leg/gripper/tip", "r2/right_leg/gripper/tip"
 LP, RP, WAIST = "r2/left_palm", "r2/right_palm", "r2/waist_center"
@@ -195,17 +196,8 @@ def search_rows(robot: Robot, trials: int) -> None:
     start = robot.configuration(pose="ready")
     kin = Kinematics(robot)
     kin.update(start)
-    gimbal = PoseConstraint(
-        "argos", FrameRef(WAIST), FrameRef(LF), kin.pose(WAIST, LF), None, [0.005, 0.005, np.inf]
-    )
-    hold = PoseConstraint(
-        "hold",
-        FrameRef(LP),
-        FrameRef(RP),
-        kin.pose(LP, RP),
-        PositionVolume.of_sphere(0.005),
-        np.full(3, 0.01),
-    )
+    gimbal = argos_gimbal(kin)
+    hold = bimanual_hold(kin)
     cases = {
         "ARGOS stance (2 levels)": (
             robot.group("left_leg") + robot.group("torso"),

@@ -96,8 +96,7 @@ def sample_goals(
     Args:
         space: the subtask's ambient space (its start, bounds and moving joints).
         project: projects an ambient point onto the goal stack.
-        check: ``None`` for a valid goal point, else why it is not (collision, path stack,
-            limits, workspace).
+        check: ``None`` for a valid goal point, else why it is not (collision, path stack).
         rng: the only source of randomness.
         samples: goals wanted.
         attempts: seeds tried at most.

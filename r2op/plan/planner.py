@@ -36,13 +36,13 @@ import time
 from collections import Counter
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 import numpy.typing as npt
 
 from r2op.plan import ompl_bridge
-from r2op.plan.constraints import PoseConstraint, PositionVolume
+from r2op.plan.constraints import BoundConstraint, PoseConstraint, PositionVolume
 from r2op.plan.finish import Finished, FinishOptions, finish
 from r2op.plan.goals import GoalSampling, sample_goals
 from r2op.plan.ompl_bridge import SpaceKind
@@ -50,10 +50,12 @@ from r2op.plan.projection import ProjectionOptions
 from r2op.plan.space import AmbientSpace
 from r2op.plan.stack import BoundStack, Ordering
 from r2op.plan.timing import TimingMethod
-from r2op.robot.collision import Contact
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import Robot
 from r2op.run.trajectory import Trajectory
+
+if TYPE_CHECKING:
+    from r2op.robot.collision import Contact
 
 FloatArray = npt.NDArray[np.float64]
 Status = Literal["ok", "start_invalid", "no_goal", "timeout", "failed"]
@@ -332,7 +334,7 @@ def _bind(problem: PlanningProblem, options: PlannerOptions) -> _Subtask:
         rng=np.random.default_rng(options.seed),
         began=began,
         checked=BoundStack(space, problem.path_globals, problem.path_relatives, projection),
-        sampled=BoundStack(space, changing_g, changing_r, projection),
+        sampled=BoundStack(space, changing_g, changing_r, projection, options.ordering),
     )
 
 
@@ -362,13 +364,7 @@ def _check_start(subtask: _Subtask) -> PlanResult | None:
         max(options.check_tolerance[1], worst_o),
     )
     tolerance = subtask.tolerance
-    changing = BoundStack(
-        space,
-        subtask.sampled.globals_,
-        subtask.sampled.relatives,
-        options.projection,
-        options.ordering,
-    )
+    changing = subtask.sampled
     if worst_p > tolerance[0] or worst_o > tolerance[1]:
         if worst_p > options.start_tolerance[0] or worst_o > options.start_tolerance[1]:
             amount = f"{worst_p:.3g} m" if worst_p >= worst_o else f"{worst_o:.3g} rad"
@@ -445,30 +441,17 @@ def _tight(constraint: PoseConstraint) -> bool:
 def _as_equality(constraint: PoseConstraint, kin: Kinematics) -> PoseConstraint:
     """``constraint`` as the equation "stay as at ``kin``'s state" on the rows it bounds: its
     target moved to the frame's pose there, its volume shrunk to that point."""
-    bound = _relative_pose(constraint, kin)
-    position = None if constraint.position is None else PositionVolume.of_sphere(0.0)
+    rotation, position = BoundConstraint(kin.robot, constraint).relative_pose(kin)
+    here = np.eye(4)
+    here[:3, :3], here[:3, 3] = rotation, position
+    volume = None if constraint.position is None else PositionVolume.of_sphere(0.0)
     orientation = None
     if constraint.orientation is not None:
         tol = np.asarray(constraint.orientation)
         orientation = np.where(np.isfinite(tol) & (tol < math.pi), 0.0, np.inf)
     return PoseConstraint(
-        constraint.name, constraint.frame, constraint.base, bound, position, orientation
+        constraint.name, constraint.frame, constraint.base, here, volume, orientation
     )
-
-
-def _relative_pose(constraint: PoseConstraint, kin: Kinematics) -> FloatArray:
-    """``T_i_j`` of ``constraint``'s frames at ``kin``'s state (4 × 4)."""
-
-    def world(link: str | None, offset: FloatArray) -> FloatArray:
-        if link is None:
-            return np.asarray(offset)
-        pose: FloatArray = kin.pose(link) @ offset
-        return pose
-
-    base = world(constraint.base.link, constraint.base.offset)
-    frame = world(constraint.frame.link, constraint.frame.offset)
-    relative: FloatArray = np.linalg.inv(base) @ frame
-    return relative
 
 
 def _collision_report(
@@ -530,9 +513,7 @@ def _sample_goals(subtask: _Subtask) -> list[FloatArray] | PlanResult:
     ):
         return [x_start]
 
-    def check(x: FloatArray) -> str | None:
-        if not space.contains(x):
-            return "workspace"
+    def check(x: FloatArray) -> str | None:  # the projection keeps x within the bounds
         if not subtask.checked.satisfied(x, tolerance):
             return "path stack"
         if not subtask.valid_q(space.to_q(x)):
@@ -663,7 +644,6 @@ def _search(subtask: _Subtask, goals: list[FloatArray]) -> PlanResult:
 
     searched = 0.0
     iterations = 0
-    tree_states = 0
     result: PlanResult | None = None
     for attempt in range(1 + options.searches_after_gaps):
         remaining = options.time_limit - searched
@@ -694,10 +674,9 @@ def _search(subtask: _Subtask, goals: list[FloatArray]) -> PlanResult:
             return subtask.result("failed", f"search not possible: {error}")
         searched += found.seconds
         iterations += found.iterations
-        tree_states = found.tree_states
         subtask.stats.update(
             seconds_search=searched,
-            tree_states=tree_states,
+            tree_states=found.tree_states,
             search_iterations=iterations,
             projections=counter[0],
         )
@@ -740,8 +719,8 @@ def _finished(subtask: _Subtask, points: list[FloatArray], search_waypoints: int
     assert path is not None
 
     def project(x: FloatArray) -> FloatArray | None:
-        result = path.project(x, subtask.rng)
-        return result.x if result.success and space.contains(result.x) else None
+        result = path.project(x, subtask.rng)  # within the space's bounds
+        return result.x if result.success else None
 
     done: Finished = finish(
         points,

@@ -98,11 +98,6 @@ class BoundStack:
         self._stack.options = options.to_kernel()
         self.rows: int = int(self._stack.rows)
 
-    @property
-    def names(self) -> tuple[str, ...]:
-        """The constraints' names, in stack order."""
-        return tuple(c.name for c in self.constraints)
-
     def project(self, x: FloatArray, rng: np.random.Generator) -> StackProjection:
         """Project ``x`` onto the stack, within the space's bounds."""
         x = np.asarray(x, dtype=float)

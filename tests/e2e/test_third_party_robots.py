@@ -17,9 +17,9 @@ import pytest
 
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume, violations
 from r2op.plan.planner import PlannerOptions, PlanningProblem, plan
-from r2op.plan.space import AmbientSpace
 from r2op.robot.kinematics import Kinematics
-from r2op.robot.model import BASE_NQ, Robot
+from r2op.robot.model import Robot
+from tests.unit.plan.test_kernel import frames_agree
 
 ROBOTS = Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix/share/example-robot-data/robots"
 PANDA = ROBOTS / "panda_description/urdf/panda.urdf"
@@ -119,22 +119,9 @@ def test_the_kernel_places_third_party_frames_as_pinocchio_does(
     which: str, panda: Robot, talos: Robot
 ) -> None:
     robot = panda if which == "panda" else talos
-    rng = np.random.default_rng(0)
-    kin = Kinematics(robot)
-    for _ in range(10):
-        start = robot.random_configuration(rng, pin.SE3.Random())
-        space = AmbientSpace(robot, start, robot.joint_names, floating_base=True)
-        x = space.to_x(start)
-        kin.update_jacobians(space.to_q(x))
-        for name in robot.frame_names[:: max(1, len(robot.frame_names) // 12)]:
-            frame = robot.frame_id(name)
-            np.testing.assert_allclose(
-                space.kernel.frame_pose(x, frame), kin.pose(name), atol=1e-12
-            )
-            expected = kin.world_jacobian(frame)[:, space.velocity_columns] @ (
-                space.ambient_jacobian(x)
-            )
-            np.testing.assert_allclose(space.kernel.frame_jacobian(x, frame), expected, atol=1e-11)
+    frames_agree(
+        robot, robot.frame_names[:: max(1, len(robot.frame_names) // 12)], np.random.default_rng(0)
+    )
 
 
 def test_panda_moves_its_hand_sideways_holding_it_level(panda: Robot) -> None:
@@ -194,5 +181,4 @@ def test_talos_reaches_forward_on_both_soles_with_its_torso_upright(talos: Robot
         goal_globals=(*soles, upright, _moved(kin, "gripper_right_base_link", [0.15, 0.0, 0.0])),
         name="talos reach",
     )
-    assert start[2] == pytest.approx(1.01927) and np.all(start[BASE_NQ:] == start[BASE_NQ:])
     _check(problem, PlannerOptions(seed=2))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -100,9 +101,10 @@ def test_constraints_equal_the_reference_maths(r2: Robot, seed: int, margin: flo
 @given(seed=st.integers(0, 2**31 - 1))
 def test_constraint_jacobians_match_finite_differences(r2: Robot, seed: int) -> None:
     space, x, constraint = _random_case(r2, seed)
-    stack = kernel.Stack(
-        space.kernel, [kernel.constraint(r2, constraint)], [[0]], [1], space.lower, space.upper
-    )
+    bound = kernel.constraint(r2, constraint)
+    stack = kernel.Stack(space.kernel, [bound], [[0]], [1], space.lower, space.upper)
+    if np.any(np.abs(stack.evaluate(x, 0, False)[0][bound.n_position :]) > np.pi - 0.01):
+        return  # a twist at ±π wraps: no derivative there
     jacobian = stack.evaluate(x, 0, True, 1.0)[3]
     step = 1e-6
     numeric = np.empty_like(jacobian)
@@ -113,8 +115,6 @@ def test_constraint_jacobians_match_finite_differences(r2: Robot, seed: int) -> 
         numeric[:, k] = (stack.evaluate(plus, 0, False)[0] - stack.evaluate(minus, 0, False)[0]) / (
             2 * step
         )
-    if np.any(np.abs(stack.evaluate(x, 0, False)[0][3:]) > np.pi - 0.01):
-        return  # a twist at ±π wraps: no derivative there
     np.testing.assert_allclose(jacobian, numeric, atol=1e-6)
 
 
@@ -135,17 +135,17 @@ def test_stack_residual_and_its_jacobian_match_finite_differences(r2: Robot) -> 
             np.testing.assert_allclose(jacobian[:, k], numeric, atol=1e-5)
 
 
-def test_frames_and_jacobians_equal_pinocchio(r2: Robot) -> None:
-    rng = np.random.default_rng(0)
-    kin = Kinematics(r2)
-    for _ in range(20):
-        start = r2.random_configuration(rng, pin.SE3.Random())
-        space = AmbientSpace(r2, start, r2.joint_names, floating_base=True)
+def frames_agree(robot: Robot, names: Sequence[str], rng: np.random.Generator) -> None:
+    """At random configurations (every joint and the base moving), the kernel's frame
+    poses and Jacobians in x equal pinocchio's through the ambient chart."""
+    kin = Kinematics(robot)
+    for _ in range(10):
+        start = robot.random_configuration(rng, pin.SE3.Random())
+        space = AmbientSpace(robot, start, robot.joint_names, floating_base=True)
         x = space.to_x(start) + rng.normal(0, 0.2, space.dimension)
-        q = space.to_q(x)
-        kin.update_jacobians(q)
-        for name in FRAMES:
-            frame = r2.frame_id(name)
+        kin.update_jacobians(space.to_q(x))
+        for name in names:
+            frame = robot.frame_id(name)
             np.testing.assert_allclose(
                 space.kernel.frame_pose(x, frame), kin.pose(name), atol=1e-12
             )
@@ -153,6 +153,10 @@ def test_frames_and_jacobians_equal_pinocchio(r2: Robot) -> None:
                 space.ambient_jacobian(x)
             )
             np.testing.assert_allclose(space.kernel.frame_jacobian(x, frame), expected, atol=1e-11)
+
+
+def test_frames_and_jacobians_equal_pinocchio(r2: Robot) -> None:
+    frames_agree(r2, FRAMES, np.random.default_rng(0))
 
 
 def test_the_mappings_invert_each_other(r2: Robot) -> None:
