@@ -22,6 +22,7 @@ through the constraints, so joint limits are what normally binds.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import logging
 import math
@@ -83,6 +84,61 @@ def _sample_times(duration: float, rate: float) -> FloatArray:
     return times
 
 
+@functools.lru_cache(maxsize=16)
+def _limits(
+    velocity: tuple[float, ...], acceleration: tuple[float, ...]
+) -> tuple[toppra.constraint.Constraint, ...]:
+    """toppra's constraints for these limits: they keep no state of a path, and building
+    them formats a string per coordinate (~0.6 ms), so one pair serves every path."""
+    v = np.array(velocity)
+    a = np.array(acceleration)
+    return (
+        toppra.constraint.JointVelocityConstraint(np.column_stack([-v, v])),
+        toppra.constraint.JointAccelerationConstraint(
+            np.column_stack([-a, a]),
+            discretization_scheme=toppra.constraint.DiscretizationType.Interpolation,
+        ),
+    )
+
+
+@dataclass(frozen=True)
+class _ConstantAcceleration:
+    """A path parameterisation ``s(t)`` with constant ``s̈`` between grid points, from
+    toppra's grid and path velocities (toppra's ``ParametrizeConstAccel``, evaluated for
+    all sample times at once: toppra's own loops in Python over the samples, ~5 µs each).
+
+    Attributes:
+        grid: path positions of the grid points (N + 1,).
+        speed: path velocities ``ṡ`` at them (N + 1,), ≥ 0.
+        times: time at each grid point (N + 1,) [s].
+        accel: ``s̈`` on each interval (N,).
+    """
+
+    grid: FloatArray
+    speed: FloatArray
+    times: FloatArray
+    accel: FloatArray
+
+    @classmethod
+    def of(cls, grid: FloatArray, speed: FloatArray) -> _ConstantAcceleration:
+        ds = np.diff(grid)
+        squared = speed**2
+        accel = 0.5 * np.diff(squared) / ds
+        times = np.concatenate([[0.0], np.cumsum(2.0 * ds / (speed[:-1] + speed[1:]))])
+        return cls(grid, speed, times, accel)
+
+    @property
+    def duration(self) -> float:
+        return float(self.times[-1])
+
+    def at(self, t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """``(s, ṡ, s̈)`` at times ``t`` [s] within ``[0, duration]``."""
+        k = np.minimum(np.searchsorted(self.times, t, side="right") - 1, len(self.accel) - 1)
+        dt = t - self.times[k]
+        u = self.accel[k]
+        return self.grid[k] + dt * self.speed[k] + 0.5 * dt**2 * u, self.speed[k] + dt * u, u
+
+
 def _toppra(
     points: FloatArray,
     velocity: FloatArray,
@@ -94,27 +150,24 @@ def _toppra(
     knots = np.concatenate([[0.0], np.cumsum(steps)])
     knots /= knots[-1]
     path = toppra.SplineInterpolator(knots, points)
-    constraints = [
-        toppra.constraint.JointVelocityConstraint(np.column_stack([-velocity, velocity])),
-        toppra.constraint.JointAccelerationConstraint(
-            np.column_stack([-acceleration, acceleration]),
-            discretization_scheme=toppra.constraint.DiscretizationType.Interpolation,
-        ),
-    ]
+    constraints = list(_limits(tuple(velocity.tolist()), tuple(acceleration.tolist())))
     grid = None if gridpoints is None else np.linspace(0.0, 1.0, gridpoints)
-    instance = toppra.algorithm.TOPPRA(
-        constraints, path, gridpoints=grid, parametrizer="ParametrizeConstAccel"
-    )
-    trajectory = instance.compute_trajectory(0.0, 0.0)
-    if trajectory is None:
+    instance = toppra.algorithm.TOPPRA(constraints, path, gridpoints=grid)
+    _, speed, _ = instance.compute_parameterization(0.0, 0.0)
+    if speed is None or not np.all(np.isfinite(speed)):
         raise RuntimeError("toppra found no feasible parameterisation")
-    duration = float(trajectory.duration)
+    profile = _ConstantAcceleration.of(
+        np.asarray(instance.problem_data.gridpoints), np.maximum(speed, 0.0)
+    )
+    duration = profile.duration
     slowdown = 1.0
     for _ in range(8):  # the samples move with each slowdown: check again
         times = _sample_times(duration * slowdown, rate)
-        inner = np.minimum(times / slowdown, duration)
-        x, xdot, xddot = (np.asarray(trajectory(inner, k), dtype=float) for k in range(3))
-        xdot /= slowdown
+        s, sdot, sddot = profile.at(np.minimum(times / slowdown, duration))
+        first = np.asarray(path(s, 1), dtype=float)
+        x = np.asarray(path(s), dtype=float)
+        xdot = first * sdot[:, None] / slowdown
+        xddot = np.asarray(path(s, 2), dtype=float) * sdot[:, None] ** 2 + first * sddot[:, None]
         xddot /= slowdown**2
         ratio = max(
             float(np.max(np.abs(xdot) / velocity)),

@@ -70,3 +70,31 @@ def test_a_single_point_is_a_hold() -> None:
 def test_limits_must_be_positive() -> None:
     with pytest.raises(ValueError):
         parameterize(_path(2, 3), np.array([1.0, 0.0]), np.ones(2))
+
+
+def test_the_constant_acceleration_profile_is_toppras() -> None:
+    """Our vectorised evaluation of the profile gives toppra's ``ParametrizeConstAccel``."""
+    import toppra
+    import toppra.algorithm
+
+    from r2op.plan.timing import _ConstantAcceleration, _limits
+
+    points = _path()
+    velocity = np.array([0.3, 0.3, 0.6, 0.6, 1.0, 1.0])
+    path = toppra.SplineInterpolator(np.linspace(0.0, 1.0, len(points)), points)
+    constraints = list(_limits(tuple(velocity), tuple(2 * velocity)))
+    instance = toppra.algorithm.TOPPRA(constraints, path, parametrizer="ParametrizeConstAccel")
+    reference = instance.compute_trajectory(0.0, 0.0)
+    assert reference is not None
+    data = instance.problem_data
+    profile = _ConstantAcceleration.of(np.asarray(data.gridpoints), data.sd_vec)
+    assert profile.duration == reference.duration
+    times = np.linspace(0.0, profile.duration, 777)
+    s, sdot, sddot = profile.at(times)
+    np.testing.assert_array_equal(path(s), reference(times))
+    np.testing.assert_allclose(path(s, 1) * sdot[:, None], reference(times, 1), atol=1e-12)
+    np.testing.assert_allclose(
+        path(s, 2) * sdot[:, None] ** 2 + path(s, 1) * sddot[:, None],
+        reference(times, 2),
+        atol=1e-9,
+    )
