@@ -175,8 +175,11 @@ class SubtaskPlanner:
         self._world_objects: tuple[tuple[str, object], ...] = ()
 
     def initial_state(self, load: LoadResult) -> WorldState:
-        """The world at the operation's start."""
-        return initial_state(self.robot, self.compiled.operation, load.objects())
+        """The world at the operation's start; its collision world is built here, with the
+        operation's setup, not inside the first subtask's planning time."""
+        state = initial_state(self.robot, self.compiled.operation, load.objects())
+        self._world_for(state)
+        return state
 
     # ----------------------------------------------------------------- one subtask
 
@@ -237,27 +240,32 @@ class SubtaskPlanner:
         """The robot and objects of ``state`` with the subtask's ACM (of waypoint ``step``)
         and the held objects attached.
 
-        One world serves every subtask (building one takes ~40 ms): while the same objects
+        One world serves every subtask (:meth:`_world_for`): while the same objects
         exist, it is brought to ``state`` by moving them and re-activating pairs, so a
         world returned earlier changes too.
         """
+        world = self._world_for(state)
+        for name in world.attached:
+            world.detach(name, state.q)
         self.kin.update(state.q)
-        acm = acm_of(self.robot, subtask, step)
-        objects = tuple((name, obj) for name, obj in state.objects.items() if obj.shapes)
-        world = self._world
-        if world is None or objects != self._world_objects:
-            world = CollisionWorld(self.robot, state.collision_objects(self.folder, self.kin), acm)
-            self._world, self._world_objects = world, objects
-        else:
-            for name in world.attached:
-                world.detach(name, state.q)
-            for name, _ in objects:
+        for name, obj in state.objects.items():
+            if obj.shapes:
                 world.move_object(name, state.object_pose(name, self.kin))
-            world.set_acm(acm)
+        world.set_acm(acm_of(self.robot, subtask, step))
         for name, held in state.held.items():
             if name in world.objects:
                 world.attach(name, held.link, state.q)
         return world
+
+    def _world_for(self, state: WorldState) -> CollisionWorld:
+        """A collision world with ``state``'s objects: the one built before while the same
+        objects exist, else a new one (~15 ms for R2 alone, more with meshes)."""
+        objects = tuple((name, obj) for name, obj in state.objects.items() if obj.shapes)
+        if self._world is None or objects != self._world_objects:
+            self.kin.update(state.q)
+            self._world = CollisionWorld(self.robot, state.collision_objects(self.folder, self.kin))
+            self._world_objects = objects
+        return self._world
 
     def _workspace(
         self, subtask: CompiledSubtask, state: WorldState

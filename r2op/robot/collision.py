@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import weakref
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -334,6 +335,37 @@ def _se3(matrix: FloatArray) -> pin.SE3:
     return pin.SE3(np.array(matrix[:3, :3]), np.array(matrix[:3, 3]))
 
 
+_RobotPart = tuple[str, int, int, pin.SE3, coal.CollisionGeometry]
+_ROBOT_PARTS: weakref.WeakKeyDictionary[Robot, list[_RobotPart]] = weakref.WeakKeyDictionary()
+
+
+def _robot_parts(robot: Robot) -> list[_RobotPart]:
+    """The robot's collision primitives: (link, parent joint, frame, placement in the joint,
+    coal shape), built once per robot (~12 ms for R2) and shared by its worlds (queries
+    only read the shapes)."""
+    parts = _ROBOT_PARTS.get(robot)
+    if parts is not None:
+        return parts
+    margin = robot.description.collision_margin
+    parts = []
+    for link, shapes in robot.description.collision.items():
+        frame_id = robot.frame_id(link)
+        frame = robot.model.frames[frame_id]
+        for primitive in shapes:
+            shape = robot_shape(primitive, margin)
+            parts.append(
+                (
+                    link,
+                    frame.parentJoint,
+                    frame_id,
+                    frame.placement * _se3(shape.pose),
+                    _coal_shape(shape),
+                )
+            )
+    _ROBOT_PARTS[robot] = parts
+    return parts
+
+
 class CollisionWorld:
     """The robot, scene objects and attached objects, checked pairwise through an ACM.
 
@@ -364,7 +396,7 @@ class CollisionWorld:
         self._broad_phase = broad_phase
         self._acm = acm or AllowedCollisionMatrix.from_pairs(robot.description.disabled_collisions)
         self._links: tuple[str, ...] = tuple(robot.description.collision)
-        self._robot_parts = self._robot_geometry()
+        self._robot_parts = _robot_parts(robot)
         self._objects: dict[str, SceneObject] = {}
         self._attached: dict[str, _Attachment] = {}
         for obj in objects:
@@ -372,25 +404,6 @@ class CollisionWorld:
         self._rebuild()
 
     # ---------------------------------------------------------------- building
-
-    def _robot_geometry(self) -> list[tuple[str, int, int, pin.SE3, coal.CollisionGeometry]]:
-        margin = self.robot.description.collision_margin
-        parts = []
-        for link, shapes in self.robot.description.collision.items():
-            frame_id = self.robot.frame_id(link)
-            frame = self._model.frames[frame_id]
-            for primitive in shapes:
-                shape = robot_shape(primitive, margin)
-                parts.append(
-                    (
-                        link,
-                        frame.parentJoint,
-                        frame_id,
-                        frame.placement * _se3(shape.pose),
-                        _coal_shape(shape),
-                    )
-                )
-        return parts
 
     def _add(self, obj: SceneObject) -> None:
         if obj.name in self._objects:
