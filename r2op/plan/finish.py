@@ -50,6 +50,9 @@ class FinishOptions:
         shortcut_attempts: connections tried by shortcutting (0 = none).
         detour_attempts: random shortcuts tried on a path that is a detour (0 = none).
         controller_rate: sampling rate of the trajectory [Hz].
+        sample_spacing: largest joint / base-rotation change [rad] from any sample to one
+            checked for collisions (base translation in proportion to ``base_resolution``;
+            0 = every sample is checked). Every sample is checked against the path stack.
         max_refinements: rounds of local refinement when samples fail the check.
         timing: ``toppra`` or ``ruckig``.
         gridpoints: toppra grid points (``None`` = automatic).
@@ -63,6 +66,7 @@ class FinishOptions:
     shortcut_attempts: int
     detour_attempts: int
     controller_rate: float
+    sample_spacing: float
     max_refinements: int
     timing: TimingMethod
     gridpoints: int | None
@@ -81,7 +85,8 @@ class Finished:
         failed_segment: the search path's segment that could not be densified, if that failed.
         seconds_densification: shortcutting and densification [s].
         seconds_timing: timing, sample checks and refinements [s].
-        samples_checked: trajectory samples checked.
+        samples_checked: trajectory samples checked against the path stack (all of them).
+        collision_checks: trajectory samples checked for collisions.
         refinements: refinement rounds after failed sample checks.
         worst_position, worst_orientation: largest path-stack violation over the samples
             [m], [rad].
@@ -94,6 +99,7 @@ class Finished:
     seconds_densification: float
     seconds_timing: float
     samples_checked: int = 0
+    collision_checks: int = 0
     refinements: int = 0
     worst_position: float = 0.0
     worst_orientation: float = 0.0
@@ -183,7 +189,11 @@ def finish(
     joint_index = space.joint_q - BASE_NQ
     velocity[space.offset :] = robot.velocity_limit[joint_index]
     acceleration[space.offset :] = robot.acceleration_limit[joint_index]
-    refinements = samples_checked = 0
+    refinements = samples_checked = collision_checks = 0
+    spacing = space.scales(
+        options.sample_spacing,
+        options.base_resolution * options.sample_spacing / options.resolution,
+    )
     worst_p = worst_o = 0.0
     failure: str | None = None
     while True:
@@ -204,10 +214,13 @@ def finish(
         positions, orientations = sampled.worst_many(xs)
         worst_p = max(at_start[0], float(positions.max(initial=0.0)))
         worst_o = max(at_start[1], float(orientations.max(initial=0.0)))
+        collides = np.zeros(len(qs), dtype=bool)
+        checked = _spaced(xs, spacing) if options.sample_spacing > 0 else np.arange(len(xs))
         if collisions is not None:
-            collides = np.asarray(collisions(qs), dtype=bool)
-        else:
-            collides = np.array([is_valid is not None and not is_valid(q) for q in qs], bool)
+            collides[checked] = np.asarray(collisions(qs[checked]), dtype=bool)
+        elif is_valid is not None:
+            collides[checked] = [not is_valid(q) for q in qs[checked]]
+        collision_checks += len(checked)
         violated = (positions > allowance[0]) | (orientations > allowance[1]) | collides
         bad = np.flatnonzero(violated)
         samples_checked += len(xs)
@@ -245,10 +258,23 @@ def finish(
         seconds_densification,
         seconds_timing,
         samples_checked,
+        collision_checks,
         refinements,
         worst_p,
         worst_o,
     )
+
+
+def _spaced(xs: FloatArray, spacing: FloatArray) -> npt.NDArray[np.intp]:
+    """Indices of samples such that every sample of ``xs`` is within ``spacing`` (per
+    coordinate) of one of them, the first and the last included: the first sample of each
+    ``spacing`` of travel (the travel along the samples bounds the distance between them)."""
+    steps = np.max(np.abs(np.diff(xs, axis=0)) / spacing, axis=1)
+    travelled = np.floor(np.concatenate([[0.0], np.cumsum(steps)]))
+    first = np.flatnonzero(np.diff(travelled, prepend=-1.0) != 0.0)
+    if first[-1] != len(xs) - 1:
+        first = np.append(first, len(xs) - 1)
+    return first
 
 
 def _without_detours(

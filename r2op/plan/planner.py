@@ -131,6 +131,10 @@ class PlannerOptions:
         detour_attempts: random shortcuts tried when the densified path is still a detour
             (longer than 1.3 × the straight distance between its ends; 0 = none).
         controller_rate: sampling rate of the trajectory [Hz].
+        sample_spacing: every trajectory sample is within this joint / base-rotation
+            change [rad] of one checked for collisions (half ``resolution``: the spline
+            passes through the checked waypoints, so the checks fall between them; 0 =
+            every sample). All samples are checked against the path stack.
         projection: options of the projections (path and goal stacks).
         start_tolerance: start violations (m, rad) removed by a tiny projected first move.
         check_tolerance: violations (m, rad) of the path stack tolerated on the samples.
@@ -162,6 +166,7 @@ class PlannerOptions:
     shortcut_attempts: int = 12
     detour_attempts: int = 30
     controller_rate: float = 500.0
+    sample_spacing: float = 0.01
     projection: ProjectionOptions = field(default_factory=ProjectionOptions)
     start_tolerance: tuple[float, float] = (1e-3, 1e-3)
     check_tolerance: tuple[float, float] = (1e-4, 1e-4)
@@ -192,7 +197,8 @@ class PlanStats:
         path_length: Euclidean length of the final waypoints in ambient coordinates.
         worst_position_violation, worst_orientation_violation: largest path-stack
             violation over the trajectory samples [m], [rad].
-        samples_checked: trajectory samples checked.
+        samples_checked: trajectory samples checked against the path stack.
+        collision_checks: trajectory samples checked for collisions.
         refinements: refinement rounds after failed sample checks.
         duration: trajectory duration [s].
         space: the constrained state space searched.
@@ -214,6 +220,7 @@ class PlanStats:
     worst_position_violation: float = 0.0
     worst_orientation_violation: float = 0.0
     samples_checked: int = 0
+    collision_checks: int = 0
     refinements: int = 0
     duration: float = 0.0
     space: str = ""
@@ -740,6 +747,7 @@ def _finished(subtask: _Subtask, points: list[FloatArray], search_waypoints: int
             shortcut_attempts=options.shortcut_attempts,
             detour_attempts=options.detour_attempts,
             controller_rate=options.controller_rate,
+            sample_spacing=options.sample_spacing,
             max_refinements=options.max_refinements,
             timing=options.timing,
             gridpoints=options.gridpoints,
@@ -757,6 +765,7 @@ def _finished(subtask: _Subtask, points: list[FloatArray], search_waypoints: int
         worst_position_violation=done.worst_position,
         worst_orientation_violation=done.worst_orientation,
         samples_checked=subtask.stats.get("samples_checked", 0) + done.samples_checked,
+        collision_checks=subtask.stats.get("collision_checks", 0) + done.collision_checks,
         refinements=done.refinements,
     )
     if done.failure is not None or done.trajectory is None:
