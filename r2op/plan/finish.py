@@ -27,11 +27,12 @@ from r2op.plan.interpolate import (
 )
 from r2op.plan.space import AmbientSpace
 from r2op.plan.stack import BoundStack
-from r2op.plan.timing import TimingMethod, parameterize
+from r2op.plan.timing import TimedPath, TimingMethod, parameterize
 from r2op.robot.model import BASE_NQ
 from r2op.run.trajectory import Trajectory
 
 FloatArray = npt.NDArray[np.float64]
+BoolArray = npt.NDArray[np.bool_]
 DETOUR = 1.3
 """A densified path longer than this × the straight distance between its ends gets random
 shortcuts (on the CTB approach, seed 1: length 4.49 → 2.96, robot time 12.4 → 6.3 s)."""
@@ -50,9 +51,11 @@ class FinishOptions:
         shortcut_attempts: connections tried by shortcutting (0 = none).
         detour_attempts: random shortcuts tried on a path that is a detour (0 = none).
         controller_rate: sampling rate of the trajectory [Hz].
-        sample_spacing: largest joint / base-rotation change [rad] from any sample to one
-            checked for collisions (base translation in proportion to ``base_resolution``;
-            0 = every sample is checked). Every sample is checked against the path stack.
+        sample_spacing: largest joint / base-rotation change [rad] from any sample to a
+            configuration checked for collisions: a waypoint beside it (checked when the
+            path was densified) or a sample checked here (base translation in proportion
+            to ``base_resolution``; 0 = every sample is checked). Every sample is checked
+            against the path stack.
         max_refinements: rounds of local refinement when samples fail the check.
         timing: ``toppra`` or ``ruckig``.
         gridpoints: toppra grid points (``None`` = automatic).
@@ -215,7 +218,10 @@ def finish(
         worst_p = max(at_start[0], float(positions.max(initial=0.0)))
         worst_o = max(at_start[1], float(orientations.max(initial=0.0)))
         collides = np.zeros(len(qs), dtype=bool)
-        checked = _spaced(xs, spacing) if options.sample_spacing > 0 else np.arange(len(xs))
+        if options.sample_spacing > 0:
+            checked = _spaced(xs, spacing, _near_waypoints(timed, xs, spacing))
+        else:
+            checked = np.arange(len(xs))
         if collisions is not None:
             collides[checked] = np.asarray(collisions(qs[checked]), dtype=bool)
         elif is_valid is not None:
@@ -265,15 +271,29 @@ def finish(
     )
 
 
-def _spaced(xs: FloatArray, spacing: FloatArray) -> npt.NDArray[np.intp]:
-    """Indices of samples such that every sample of ``xs`` is within ``spacing`` (per
-    coordinate) of one of them, the first and the last included: the first sample of each
+def _near_waypoints(timed: TimedPath, xs: FloatArray, spacing: FloatArray) -> BoolArray:
+    """Which samples are within ``spacing`` (per coordinate) of a waypoint next to them:
+    the waypoints were checked for collisions when the path was densified."""
+    near = np.zeros(len(xs), dtype=bool)
+    last = len(timed.waypoints) - 1
+    for side in (timed.segment, np.minimum(timed.segment + 1, last)):
+        near |= np.max(np.abs(xs - timed.waypoints[side]) / spacing, axis=1) <= 1.0
+    return near
+
+
+def _spaced(
+    xs: FloatArray, spacing: FloatArray, covered: BoolArray | None = None
+) -> npt.NDArray[np.intp]:
+    """Indices of samples such that every sample of ``xs`` not already ``covered`` is
+    within ``spacing`` (per coordinate) of one of them: the first uncovered sample of each
     ``spacing`` of travel (the travel along the samples bounds the distance between them)."""
     steps = np.max(np.abs(np.diff(xs, axis=0)) / spacing, axis=1)
     travelled = np.floor(np.concatenate([[0.0], np.cumsum(steps)]))
-    first = np.flatnonzero(np.diff(travelled, prepend=-1.0) != 0.0)
-    if first[-1] != len(xs) - 1:
-        first = np.append(first, len(xs) - 1)
+    candidates = np.arange(len(xs)) if covered is None else np.flatnonzero(~covered)
+    if not len(candidates):
+        return candidates
+    buckets = travelled[candidates]
+    first: npt.NDArray[np.intp] = candidates[np.diff(buckets, prepend=-1.0) != 0.0]
     return first
 
 

@@ -51,6 +51,9 @@ class TimedPath:
         xdot: velocities (n × d) [units/s].
         xddot: accelerations (n × d) [units/s²].
         slowdown: the uniform time scaling applied to meet the limits (1 = none).
+        waypoints: the path's waypoints, consecutive duplicates removed (m × d).
+        segment: for each sample, the index ``k`` of the waypoints ``k, k + 1`` it lies
+            between (n,).
     """
 
     times: FloatArray
@@ -58,6 +61,8 @@ class TimedPath:
     xdot: FloatArray
     xddot: FloatArray
     slowdown: float
+    waypoints: FloatArray
+    segment: npt.NDArray[np.intp]
 
     @property
     def duration(self) -> float:
@@ -182,7 +187,8 @@ def _toppra(
         raise RuntimeError(f"toppra's timing exceeds the limits by {ratio:.3g}× after slowing")
     x[-1] = points[-1]
     xdot[0] = xdot[-1] = 0.0
-    return TimedPath(times, x, xdot, xddot, slowdown)
+    segment = np.clip(np.searchsorted(knots, s, side="right") - 1, 0, len(points) - 2)
+    return TimedPath(times, x, xdot, xddot, slowdown, points, segment)
 
 
 def _ruckig(
@@ -216,7 +222,7 @@ def _ruckig(
         p, v, a = segments[i].at_time(float(local))
         x[k], xdot[k], xddot[k] = p, v, a
     x[-1] = points[-1]
-    return TimedPath(times, x, xdot, xddot, 1.0)
+    return TimedPath(times, x, xdot, xddot, 1.0, points, index)
 
 
 def parameterize(
@@ -250,7 +256,15 @@ def parameterize(
         raise ValueError("velocity and acceleration limits must be positive")
     if len(points) < 2:
         zero = np.zeros((1, points.shape[1]))
-        return TimedPath(np.zeros(1), points[:1].copy(), zero, zero.copy(), 1.0)
+        return TimedPath(
+            np.zeros(1),
+            points[:1].copy(),
+            zero,
+            zero.copy(),
+            1.0,
+            points[:1].copy(),
+            np.zeros(1, dtype=np.intp),
+        )
     if method == "ruckig":
         return _ruckig(points, velocity, acceleration, rate, jerk)
     return _toppra(points, velocity, acceleration, rate, gridpoints)

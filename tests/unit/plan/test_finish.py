@@ -1,4 +1,5 @@
-"""Finishing: the samples checked for collisions cover every sample within the spacing."""
+"""Finishing: the samples checked for collisions, with the waypoints, cover every sample
+within the spacing."""
 
 from __future__ import annotations
 
@@ -23,17 +24,26 @@ def test_every_sample_is_within_the_spacing_of_a_checked_one(
     rng = np.random.default_rng(seed)
     xs = np.cumsum(rng.normal(0.0, step, (n, dof)), axis=0)
     scales = spacing * rng.uniform(0.5, 2.0, dof)
-    chosen = _spaced(xs, scales)
-    assert chosen[0] == 0 and chosen[-1] == n - 1
-    assert np.all(np.diff(chosen) > 0)
-    latest = chosen[np.searchsorted(chosen, np.arange(n), side="right") - 1]
-    gaps = np.max(np.abs(xs - xs[latest]) / scales, axis=1)
-    assert gaps.max() <= 1.0 + 1e-9
+    covered = rng.random(n) < rng.random()  # samples a checked waypoint already covers
+    for given_covered in (None, covered):
+        chosen = _spaced(xs, scales, given_covered)
+        assert np.all(np.diff(chosen) > 0)
+        need = np.arange(n) if given_covered is None else np.flatnonzero(~covered)
+        assert not np.isin(
+            chosen, np.flatnonzero(covered) if given_covered is not None else []
+        ).any()
+        if not len(need):
+            assert not len(chosen)
+            continue
+        assert chosen[0] == need[0]
+        latest = chosen[np.searchsorted(chosen, need, side="right") - 1]
+        gaps = np.max(np.abs(xs[need] - xs[latest]) / scales, axis=1)
+        assert gaps.max() <= 1.0 + 1e-9
 
 
 def test_a_slow_trajectory_is_checked_sparsely_and_a_fast_one_densely() -> None:
-    slow = np.linspace(0.0, 0.1, 1001)[:, None]  # 1e-4 per sample
+    slow = np.linspace(0.0, 0.105, 1001)[:, None]  # ~1e-4 per sample
     fast = np.linspace(0.0, 20.0, 1001)[:, None]  # 2e-2 per sample
     spacing = np.array([0.01])
-    assert len(_spaced(slow, spacing)) == 11  # one per 0.01 of travel, and the last
+    assert len(_spaced(slow, spacing)) == 11  # one per 0.01 of travel
     assert len(_spaced(fast, spacing)) == 1001

@@ -145,15 +145,16 @@ def test_plans_around_a_box(planar3: Robot) -> None:
 
 
 def test_samples_are_checked_for_collisions_at_the_spacing(planar3: Robot) -> None:
-    """Every sample is checked against the path stack; for collisions, those a
-    ``sample_spacing`` apart (0 = every one). Either way every sample is collision-free."""
+    """Every sample is checked against the path stack; for collisions, those farther than
+    ``sample_spacing`` from a checked configuration (0 = every one). Either way every sample
+    is collision-free."""
     problem = _planar_problem(planar3, heading=False)
     spaced = plan(problem, PlannerOptions(seed=1))
     every = plan(problem, PlannerOptions(seed=1, sample_spacing=0.0))
     for result in (spaced, every):
         _check_trajectory(problem, result)
     assert every.stats.collision_checks == every.stats.samples_checked
-    assert 0 < spaced.stats.collision_checks < spaced.stats.samples_checked / 3
+    assert spaced.stats.collision_checks < spaced.stats.samples_checked / 3
     np.testing.assert_array_equal(spaced.waypoints, every.waypoints)
 
 
