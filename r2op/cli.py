@@ -33,6 +33,7 @@ class ExitCode(enum.IntEnum):
     PLANNING_FAILED = 3
     EXECUTION_FAULT = 4
     INTERNAL = 70  # a bug of r2op (reported, never a traceback); the run log is closed
+    IO_ERROR = 74  # an output could not be written (a full disk); the run log is closed
     INTERRUPTED = 130  # Ctrl-C: the robot stopped, the log closed
     TERMINATED = 143  # SIGTERM (a job scheduler, `kill`): as Ctrl-C
 
@@ -65,6 +66,32 @@ def _user_errors() -> Iterator[None]:
     except R2opError as error:
         errors.print(f"[bold red]error:[/] {error}")
         _exit(ExitCode.USAGE)
+
+
+def _writable_or_exit(path: Path | None) -> None:
+    """Exit with a usage error, before any work, when output ``path`` cannot be written."""
+    from r2op.outputs import OutputError, check_output
+
+    if path is None:
+        return
+    try:
+        check_output(path)
+    except OutputError as error:
+        errors.print(f"[bold red]error:[/] {escape(str(error))}")
+        _exit(ExitCode.USAGE)
+
+
+def _write_or_exit(path: Path, text: str) -> None:
+    """Write a finished result to ``path``; when that fails, say where it was kept and exit
+    with the I/O error code."""
+    from r2op.outputs import OutputError, write_or_keep
+
+    try:
+        write_or_keep(path, text)
+    except OutputError as error:
+        errors.print(f"[bold red]error:[/] {escape(str(error))}")
+        _exit(ExitCode.IO_ERROR)
+    errors.print(f"wrote {path}")
 
 
 RobotArg = Annotated[str, typer.Argument(help="Robot name (a folder under robots/) or path.")]
@@ -131,6 +158,7 @@ def compile_(
     """Sort each subtask's constraints into ordered stacks: the planner's input."""
     from r2op.compile.output import render_compiled, to_json, to_yaml
 
+    _writable_or_exit(out)
     compiled, _ = _compiled_or_exit(file, allow_outside)
     if output is CompiledFormat.table and out is not None:
         errors.print("[bold red]error:[/] --format table is for a terminal; -o writes yaml or json")
@@ -145,8 +173,7 @@ def compile_(
     if out is None:
         console.file.write(text)
     else:
-        out.write_text(text, encoding="utf-8")
-        errors.print(f"wrote {out}")
+        _write_or_exit(out, text)
 
 
 def _compiled_or_exit(file: Path, allow_outside: bool) -> tuple[CompiledOperation, LoadResult]:
@@ -216,6 +243,7 @@ def plan(
     from r2op.progress import SubtaskProgress
     from r2op.robot.model import Robot
 
+    _writable_or_exit(out)
     compiled, load = _compiled_or_exit(file, allow_outside)
     _check_names(compiled, first, last)
     with _user_errors():
@@ -239,8 +267,7 @@ def plan(
         )
     console.print(plan_table(planned))
     if out is not None:
-        out.write_text(plan_json(planned, timing=timing), encoding="utf-8")
-        errors.print(f"wrote {out}")
+        _write_or_exit(out, plan_json(planned, timing=timing))
     failure = planned.failure
     if failure is not None:
         span = compiled.subtasks[failure.index].span
@@ -274,6 +301,7 @@ def run(
     from r2op.run.render import run_table
     from r2op.run.runner import ResumeError, Runner, RunOptions
 
+    _writable_or_exit(log)
     compiled, load = _compiled_or_exit(file, allow_outside)
     _check_names(compiled, first, last)
     if resume is not None and not resume.is_file():
@@ -307,6 +335,9 @@ def run(
         except ResumeError as error:
             errors.print(f"[bold red]error:[/] {escape(str(error))}")
             _exit(ExitCode.USAGE)
+        except OSError as error:  # the log could not even be created
+            errors.print(f"[bold red]error:[/] cannot write {log}: {error.strerror or error}")
+            _exit(ExitCode.IO_ERROR)
         except KeyboardInterrupt as interrupt:  # before the run and its log got going
             why = str(interrupt) or "interrupted (Ctrl-C)"
             errors.print(f"[bold red]stopped:[/] {escape(why)} before the first subtask")
@@ -334,6 +365,7 @@ def run(
         "planning_failed": ExitCode.PLANNING_FAILED,
         "interrupted": ExitCode.TERMINATED if terminated else ExitCode.INTERRUPTED,
         "error": ExitCode.INTERNAL,
+        "io_error": ExitCode.IO_ERROR,
     }
     _exit(codes.get(outcome.status, ExitCode.EXECUTION_FAULT))
 

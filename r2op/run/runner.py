@@ -43,7 +43,7 @@ from r2op.spec.load import LoadResult
 
 FloatArray = npt.NDArray[np.float64]
 RecordStatus = Literal["ok", "planning_failed", "fault", "skipped"]
-RunStatus = Literal["ok", "planning_failed", "fault", "interrupted", "error"]
+RunStatus = Literal["ok", "planning_failed", "fault", "interrupted", "io_error", "error"]
 
 
 @dataclass(frozen=True)
@@ -109,8 +109,9 @@ class RunResult:
     """The outcome of a run.
 
     Attributes:
-        status: ``ok``, ``planning_failed``, ``fault``, ``interrupted`` or ``error`` (a bug of
-            r2op, reported with the log closed).
+        status: ``ok``, ``planning_failed``, ``fault``, ``interrupted``, ``io_error`` (the
+            log could not be written, a full disk for one: what was written still reads and
+            resumes) or ``error`` (a bug of r2op, reported with the log closed).
         records: one per subtask, in order.
         log: the run log written, if any.
         wall_seconds: wall time of the whole run [s].
@@ -386,6 +387,9 @@ class Runner:
                     message = f"subtask {subtask.name}: {record.message}"
         except KeyboardInterrupt as stop:  # Ctrl-C, or a termination the caller turned into one
             status, message = "interrupted", str(stop) or "interrupted by the operator (Ctrl-C)"
+        except OSError as error:  # the log could not be written (a full disk): stop, keep it
+            where = f" ({error.filename})" if error.filename else ""
+            status, message = "io_error", f"I/O error{where}: {error.strerror or error}"
         except Exception as error:  # a bug of r2op: stop the robot, keep the log
             status, message = "error", f"internal error: {type(error).__name__}: {error}"
         finally:
@@ -395,10 +399,14 @@ class Runner:
             ]
             if writer is not None:
                 reason = message or "run completed"
-                log_status: Any = {"ok": "ok", "interrupted": "interrupted", "error": "error"}.get(
-                    status, "fault"
+                log_status: Any = {"ok": "ok", "interrupted": "interrupted"}.get(
+                    status, "error" if status in ("error", "io_error") else "fault"
                 )
-                writer.close(reason, status=log_status)
+                try:
+                    writer.close(reason, status=log_status)
+                except OSError as error:  # what was written before still reads
+                    status = "io_error"
+                    message = f"{reason}; the log could not be closed: {error.strerror or error}"
         return RunResult(
             status,
             tuple(records),

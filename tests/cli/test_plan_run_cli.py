@@ -107,3 +107,56 @@ def test_plan_output_is_byte_identical_across_runs_and_reads_back(tmp_path: Path
         assert trajectory.duration > 0 and trajectory.q.shape[1] == 36
         # every sample is one line of the file
         assert text.count("\n") > len(trajectory.times)
+
+
+@pytest.mark.parametrize(
+    ("command", "option", "path"),
+    [
+        ("plan", "-o", "missing/p.json"),
+        ("compile", "-o", "missing/c.yaml"),
+        ("compile", "-o", "."),
+        ("run", "--log", "missing/k.mcap"),
+        ("run", "--log", "."),
+        ("run", "--log", "/dev/full"),
+    ],
+)
+def test_an_unwritable_output_is_refused_before_any_work(
+    command: str, option: str, path: str, tmp_path: Path
+) -> None:
+    target = path if path.startswith("/") else str(tmp_path / path)
+    done = r2op(command, REPO / "operations" / "first_reach.yaml", option, target)
+    assert done.returncode == 2, done.stderr
+    assert f"cannot write {target}" in done.stderr and "Traceback" not in done.stderr
+    assert done.stdout == ""  # nothing was planned, compiled or run
+
+
+@pytest.mark.slow
+def test_a_full_disk_stops_the_run_with_a_readable_log_and_a_resume_command(
+    tmp_path: Path,
+) -> None:
+    """``ulimit -f`` of 3 MB: the CTB run stops part-way with exit 74 (EX_IOERR), says why
+    and how to continue; the log reads, and resuming from it completes the operation."""
+    import resource
+
+    from r2op.run.log_reader import last_checkpoint, read_log
+
+    def limit_file_size() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (3_000_000, 3_000_000))
+
+    operation = REPO / "operations" / "ctb_retrieval.yaml"
+    log = tmp_path / "full.mcap"
+    done = subprocess.run(
+        r2op_command("run", str(operation), "--log", str(log)),
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=REPO,
+        preexec_fn=limit_file_size,
+    )
+    assert done.returncode == 74, done.stderr
+    assert "I/O error: File too large" in done.stderr and "Traceback" not in done.stderr
+    assert f"--resume {log} --log NEW.mcap" in done.stderr
+    assert read_log(log).run.get("operation") == "ctb-retrieval"
+    assert last_checkpoint(log) is not None
+    resumed = r2op("run", operation, "--resume", log, "--log", tmp_path / "rest.mcap")
+    assert resumed.returncode == 0, resumed.stderr
