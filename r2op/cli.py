@@ -294,12 +294,15 @@ def run(
     ] = None,
     realtime: Annotated[bool, typer.Option(help="Pace execution at the robot's speed.")] = False,
     allow_outside: Annotated[bool, typer.Option(help="Allow files outside its folder.")] = False,
+    force: Annotated[
+        bool, typer.Option(help="Resume even when the operation changed since the log.")
+    ] = False,
 ) -> None:
     """Plan and execute every subtask on the simulated R2, each from the measured state."""
     from r2op.progress import SubtaskProgress
     from r2op.robot.model import Robot
     from r2op.run.render import run_table
-    from r2op.run.runner import ResumeError, Runner, RunOptions
+    from r2op.run.runner import NothingLeftError, ResumeError, Runner, RunOptions
 
     _writable_or_exit(log)
     compiled, load = _compiled_or_exit(file, allow_outside)
@@ -312,7 +315,7 @@ def run(
         _exit(ExitCode.USAGE)
     with _user_errors():
         robot = Robot(compiled.robot)  # the robot folder the operation was validated against
-    options = RunOptions(seed=seed, first=first, last=last, realtime=realtime)
+    options = RunOptions(seed=seed, first=first, last=last, realtime=realtime, force=force)
     with SubtaskProgress(errors, len(compiled.subtasks), "running") as progress:
 
         def report(subtask: CompiledSubtask, phase: str) -> None:
@@ -332,6 +335,9 @@ def run(
         previous = signal.signal(signal.SIGTERM, stop)  # stop the robot, close the log
         try:
             outcome = runner.run(resume=resume)
+        except NothingLeftError as nothing:
+            errors.print(escape(str(nothing)))
+            _exit(ExitCode.OK)
         except ResumeError as error:
             errors.print(f"[bold red]error:[/] {escape(str(error))}")
             _exit(ExitCode.USAGE)

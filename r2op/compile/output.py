@@ -7,6 +7,7 @@ shortest round-trip representation, and infinite tolerances as ``.inf`` (YAML) o
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 from typing import Any
@@ -54,6 +55,46 @@ def _finite(value: Any) -> Any:
 def to_json(compiled: CompiledOperation) -> str:
     """The compiled operation as JSON text."""
     return json.dumps(_finite(compiled.to_data()), indent=2, ensure_ascii=False) + "\n"
+
+
+def subtask_fingerprints(compiled: CompiledOperation) -> dict[str, str]:
+    """SHA-256 of each compiled subtask (by name), of what it asks the robot to do: where it
+    and its constraints are written in the file (every ``source``) is left out, so moving
+    text or comments changes nothing, while a changed constraint, ACM, root or order does."""
+    data = _without_sources(_finite(compiled.to_data()))
+    return {subtask["name"]: _sha256(subtask) for subtask in data["subtasks"]}
+
+
+def fingerprint(compiled: CompiledOperation) -> str:
+    """SHA-256 of the compiled operation: its name, robot and :func:`subtask_fingerprints`
+    in order (not the file's path)."""
+    return _sha256(
+        [compiled.name, compiled.robot.name, list(subtask_fingerprints(compiled).items())]
+    )
+
+
+def changed_subtasks(before: dict[str, str], after: dict[str, str]) -> list[str]:
+    """What differs between two :func:`subtask_fingerprints`, in words: subtasks changed,
+    added, removed or moved."""
+    out = [f"{name} changed" for name in after if name in before and before[name] != after[name]]
+    out += [f"{name} added" for name in after if name not in before]
+    out += [f"{name} removed" for name in before if name not in after]
+    if not out and list(before) != list(after):
+        out.append("subtasks reordered")
+    return out
+
+
+def _without_sources(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _without_sources(v) for k, v in value.items() if k != "source"}
+    if isinstance(value, list):
+        return [_without_sources(v) for v in value]
+    return value
+
+
+def _sha256(value: Any) -> str:
+    text = json.dumps(value, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+    return hashlib.sha256(text.encode()).hexdigest()
 
 
 def _volume(entry: StackEntry) -> str:

@@ -16,9 +16,11 @@ Channels carry JSON messages; their schemas (:mod:`r2op.run.schemas`, encoding
 - ``/r2op/fault`` (``r2op.Fault``): faults.
 
 Attachments hold the operation YAML, the compiled operation and the robot description;
-metadata record ``r2op.run`` holds the r2op version, seed, operation, robot and the wall-clock
-start time. Every other time is the simulation clock [s] (log time in ns), so two runs with one
-seed write the same messages.
+metadata record ``r2op.run`` holds the r2op version, seed, operation, robot, the compiled
+operation's fingerprints (``compiled_sha256``, and ``subtask_sha256`` per subtask: what
+``--resume`` compares) and the wall-clock start time (``SOURCE_DATE_EPOCH`` when set). Every
+other time is the simulation clock [s] (log time in ns), so two runs with one seed write the
+same messages, and with ``SOURCE_DATE_EPOCH`` set the same bytes.
 
 Interruption. The file is written through an unbuffered stream, so each chunk reaches the
 operating system as soon as it is complete: a killed writer (SIGKILL; a power cut also needs
@@ -98,6 +100,15 @@ TOPICS: dict[str, str] = {
 """Every channel of a run log and its schema name."""
 
 
+def _wall_clock_start() -> dt.datetime:
+    """Now (UTC), or ``SOURCE_DATE_EPOCH`` (seconds since 1970, UTC) when it is set: then
+    two runs with one seed write byte-identical logs (reproducible-builds.org's variable)."""
+    epoch = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
+    if epoch.isdigit():
+        return dt.datetime.fromtimestamp(int(epoch), dt.UTC)
+    return dt.datetime.now(dt.UTC)
+
+
 class _DirectFile:
     """An unbuffered binary file: every ``write`` reaches the operating system at once.
 
@@ -147,7 +158,8 @@ class RunLogWriter:
         operation: name of the operation run.
         seed: the run's seed.
         robot: the robot's name.
-        start_time: wall-clock start (UTC now by default); only stored as metadata.
+        start_time: wall-clock start (by default UTC now, or ``SOURCE_DATE_EPOCH`` when
+            set); only stored as metadata.
         chunk_size: bytes of messages per chunk (bounds what a killed writer loses).
         compression: ``zstd``, ``lz4`` or ``none``.
         metadata: more ``r2op.run`` metadata entries.
@@ -183,7 +195,7 @@ class RunLogWriter:
                 schema_name, "jsonschema", schemas.schema_text(schema_name)
             )
             self._channels[topic] = self._writer.register_channel(topic, "json", schema_id)
-        start = start_time or dt.datetime.now(dt.UTC)
+        start = start_time or _wall_clock_start()
         self.add_metadata(
             "r2op.run",
             {

@@ -11,6 +11,7 @@ from its last checkpoint.
 
 from __future__ import annotations
 
+import json
 import math
 import time
 from collections.abc import Callable
@@ -22,7 +23,7 @@ import numpy as np
 import numpy.typing as npt
 
 from r2op.compile.compiler import CompiledOperation, CompiledSubtask
-from r2op.compile.output import to_json
+from r2op.compile.output import changed_subtasks, fingerprint, subtask_fingerprints, to_json
 from r2op.compile.stacks import resolve_effector
 from r2op.errors import R2opError
 from r2op.plan.constraints import BoundConstraint, bind
@@ -58,6 +59,7 @@ class RunOptions:
         simulation: options of the simulated R2 (drift, contact, faults).
         log_rate: rate [Hz] at which measured states are logged and checked.
         planner: planner options (time limit and seed come from the operation).
+        force: resume from a log of a changed operation (its subtasks' fingerprints differ).
     """
 
     seed: int | None = None
@@ -67,6 +69,7 @@ class RunOptions:
     simulation: SimulationOptions = field(default_factory=SimulationOptions)
     log_rate: float = 50.0
     planner: PlannerOptions = field(default_factory=PlannerOptions)
+    force: bool = False
 
 
 @dataclass(frozen=True)
@@ -207,6 +210,10 @@ class ResumeError(R2opError):
     """A run log that a run cannot resume from."""
 
 
+class NothingLeftError(R2opError):
+    """A run log whose run completed every subtask asked for: nothing is left to run."""
+
+
 class Runner:
     """Runs one compiled operation on the simulated R2 (:class:`SimulatedR2`).
 
@@ -267,7 +274,9 @@ class Runner:
         poses = {k: np.array(v) for k, v in checkpoint["object_poses"].items()}
         objects = [replace(o, pose=poses.get(o.name, o.pose)) for o in sim_objects(state)]
         q = np.array(checkpoint["q"])
-        sim = SimulatedR2(self.robot, q, objects, options, level=self._level)
+        stamp = checkpoint.get("timestamp", {"sec": 0, "nsec": 0})
+        clock = int(stamp["sec"]) + int(stamp["nsec"]) / 1e9  # the log's time goes on
+        sim = SimulatedR2(self.robot, q, objects, options, level=self._level, time=clock)
         grips = [(h["link"], h["object"], h["grasp"]) for h in checkpoint["holds"]]
         held = {link for link, _, _ in grips}
         grips += [
@@ -302,14 +311,33 @@ class Runner:
         """
         try:
             checkpoint = last_checkpoint(resume)
-            operation = read_log(resume).run.get("operation")
+            run = read_log(resume).run
         except Exception as error:
             raise ResumeError(f"{resume} is not a readable run log: {error}") from error
         if checkpoint is None:
             raise ResumeError(f"{resume} has no completed subtask to resume from")
+        operation = run.get("operation")
         if operation != self.compiled.name:
             raise ResumeError(
                 f"{resume} is a log of operation {operation!r}, not {self.compiled.name!r}"
+            )
+        recorded = run.get("compiled_sha256")
+        if (
+            recorded is not None
+            and recorded != fingerprint(self.compiled)
+            and not self.options.force
+        ):
+            try:
+                before = json.loads(run.get("subtask_sha256", "{}"))
+            except ValueError:
+                before = {}
+            changes = changed_subtasks(before, subtask_fingerprints(self.compiled)) or [
+                "the compiled operation differs"
+            ]
+            raise ResumeError(
+                f"{resume} was run with another version of {self.compiled.name}: "
+                f"{'; '.join(changes)}. Run it from the start, or give --force to resume "
+                "anyway"
             )
         names = [s.name for s in self.compiled.subtasks]
         index = int(checkpoint["index"])
@@ -353,6 +381,11 @@ class Runner:
         if checkpoint is not None:
             begin = max(begin, int(checkpoint["index"]) + 1)
         end = names.index(self.options.last) if self.options.last else len(names) - 1
+        if checkpoint is not None and begin > end:
+            raise NothingLeftError(
+                f"nothing left to run: {resume} completed every subtask up to "
+                f"{checkpoint['subtask']!r}"
+            )
         writer = (
             None
             if self.log_path is None
@@ -361,6 +394,10 @@ class Runner:
                 operation=self.compiled.name,
                 seed=self._seed(),
                 robot=self.robot.name,
+                metadata={
+                    "compiled_sha256": fingerprint(self.compiled),
+                    "subtask_sha256": json.dumps(subtask_fingerprints(self.compiled)),
+                },
             )
         )
         records: list[SubtaskRecord] = []

@@ -257,6 +257,7 @@ class SimulatedR2:
         level: world rotation (3 × 3) of the gimbal frame when ARGOS holds it level; by
             default its rotation at ``q`` (the robot hangs level). A simulator resumed from
             a drifted state passes the level of the run's start.
+        time: the clock at ``q`` [s] (a resumed run's goes on from its checkpoint).
     """
 
     def __init__(
@@ -267,6 +268,7 @@ class SimulatedR2:
         options: SimulationOptions | None = None,
         *,
         level: npt.ArrayLike | None = None,
+        time: float = 0.0,
     ) -> None:
         self.robot = robot
         self.options = options or SimulationOptions()
@@ -289,7 +291,7 @@ class SimulatedR2:
         self._grips: dict[str, tuple[str, str]] = {}
         self._attached: dict[str, Attachment] = {}
         self._events: list[BackendEvent] = []
-        self._time = 0.0
+        self._time = float(time)
         self._fault: Fault | None = None
         self._mass = float(pin.computeTotalMass(robot.model))
         self._noise_theta = np.zeros(3)

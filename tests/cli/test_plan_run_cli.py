@@ -160,3 +160,67 @@ def test_a_full_disk_stops_the_run_with_a_readable_log_and_a_resume_command(
     assert last_checkpoint(log) is not None
     resumed = r2op("run", operation, "--resume", log, "--log", tmp_path / "rest.mcap")
     assert resumed.returncode == 0, resumed.stderr
+
+
+def _first_reach(folder: Path) -> Path:
+    shutil.copytree(REPO / "operations" / "scenes", folder / "scenes")
+    operation = folder / "op.yaml"
+    shutil.copy(REPO / "operations" / "first_reach.yaml", operation)
+    return operation
+
+
+def test_resume_refuses_a_changed_operation_and_says_when_nothing_is_left(
+    tmp_path: Path,
+) -> None:
+    """A log records the compiled operation's fingerprints: resuming with an edited subtask
+    is refused naming it (``--force`` overrides); moving text is not a change; a completed
+    log has nothing left; a resumed log's clock goes on from its checkpoint."""
+    from r2op.run.log_reader import last_checkpoint, read_log
+
+    operation = _first_reach(tmp_path)
+    first = tmp_path / "first.mcap"
+    assert r2op("run", operation, "--until", "reach", "--log", first).returncode == 0
+    text = operation.read_text()
+    operation.write_text("# moved down by a comment\n\n" + text)
+    rest = tmp_path / "rest.mcap"
+    done = r2op("run", operation, "--resume", first, "--log", rest)
+    assert done.returncode == 0, done.stderr
+    checkpoint = last_checkpoint(first)
+    assert checkpoint is not None
+    resumed = read_log(rest)
+    assert resumed.start_time >= checkpoint["timestamp"]["sec"] > 0  # the clock goes on
+
+    done = r2op("run", operation, "--resume", rest, "--log", tmp_path / "again.mcap")
+    assert done.returncode == 0, done.stderr
+    assert "nothing left to run" in done.stderr
+    assert not (tmp_path / "again.mcap").exists()
+
+    operation.write_text(text.replace("sphere: 0.03", "sphere: 0.04"))
+    done = r2op("run", operation, "--resume", first, "--log", tmp_path / "edited.mcap")
+    assert done.returncode == 2, done.stderr
+    assert "another version of first-reach: reach changed" in done.stderr
+    assert "--force" in done.stderr and "Traceback" not in done.stderr
+    forced = r2op("run", operation, "--resume", first, "--log", tmp_path / "edited.mcap", "--force")
+    assert forced.returncode == 0, forced.stderr
+
+
+def test_seeded_runs_write_byte_identical_logs_with_source_date_epoch(tmp_path: Path) -> None:
+    import os
+
+    operation = _first_reach(tmp_path)
+    environment = {**os.environ, "SOURCE_DATE_EPOCH": "1797465600"}
+    logs = [tmp_path / "a.mcap", tmp_path / "b.mcap"]
+    for log in logs:
+        done = subprocess.run(
+            r2op_command("run", str(operation), "--seed", "3", "--log", str(log)),
+            capture_output=True,
+            text=True,
+            timeout=300,
+            cwd=REPO,
+            env=environment,
+        )
+        assert done.returncode == 0, done.stderr
+    assert logs[0].read_bytes() == logs[1].read_bytes()
+    from r2op.run.log_reader import read_log
+
+    assert read_log(logs[0]).run["start_time"] == "2026-12-17T00:00:00+00:00"
