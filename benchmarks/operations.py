@@ -1,7 +1,8 @@
 """Per-subtask planning time and success of the example operations over many seeds.
 
-Each seed plans the whole operation in a fresh process (what ``r2op plan`` costs, start-up
-of the collision world included; a plan no longer depends on the process's history), with
+Each seed plans the whole operation in a fresh process (what ``r2op plan`` costs per
+subtask; the collision world is built with the operation's setup, before the first subtask;
+a plan does not depend on the process's history), with
 ``defaults.planner.seed`` replaced by the seed, and reports per subtask the success rate,
 the median and the 90th percentile of the planning time [s].
 
