@@ -68,6 +68,18 @@ def _user_errors() -> Iterator[None]:
         _exit(ExitCode.USAGE)
 
 
+def _readable_or_exit(path: Path, what: str = "file") -> None:
+    """Exit with a usage error when input ``path`` is not a readable regular file (a
+    missing file, a folder, a device or FIFO, whose reading would hang or never end)."""
+    from r2op.spec.paths import file_problem
+
+    problem = file_problem(path)
+    if problem is not None:
+        message = f"no such {what}: {path}" if problem == "does not exist" else f"{path} {problem}"
+        errors.print(f"[bold red]error:[/] {escape(message)}")
+        _exit(ExitCode.USAGE)
+
+
 def _writable_or_exit(path: Path | None) -> None:
     """Exit with a usage error, before any work, when output ``path`` cannot be written."""
     from r2op.outputs import OutputError, check_output
@@ -115,17 +127,15 @@ def validate(
     ] = None,
     strict: Annotated[bool, typer.Option(help="Warnings fail the check too.")] = False,
     allow_outside: Annotated[
-        bool, typer.Option(help="Allow scene files outside the operation's folder.")
+        bool, typer.Option(help="Allow scene, mesh and robot paths outside the operation's folder.")
     ] = False,
 ) -> None:
     """Check operations before anything moves: every problem, located, with a hint."""
     from r2op.check.render import render
     from r2op.check.validate import validate_files
 
-    missing = [f for f in files if not f.is_file()]
-    if missing:
-        errors.print(f"[bold red]error:[/] no such file: {missing[0]}")
-        _exit(ExitCode.USAGE)
+    for file in files:
+        _readable_or_exit(file)
     reports = validate_files(files, allow_outside=allow_outside)
     chosen = output or (Format.full if console.is_terminal else Format.concise)
     render(reports, chosen.value, console if chosen is Format.full else None)
@@ -152,7 +162,7 @@ def compile_(
         typer.Option("--format", help="yaml or json (default: table on a terminal, else yaml)."),
     ] = None,
     allow_outside: Annotated[
-        bool, typer.Option(help="Allow scene files outside the operation's folder.")
+        bool, typer.Option(help="Allow scene, mesh and robot paths outside the operation's folder.")
     ] = False,
 ) -> None:
     """Sort each subtask's constraints into ordered stacks: the planner's input."""
@@ -183,9 +193,7 @@ def _compiled_or_exit(file: Path, allow_outside: bool) -> tuple[CompiledOperatio
     from r2op.check.validate import ValidationReport
     from r2op.compile.compiler import compile_file
 
-    if not file.is_file():
-        errors.print(f"[bold red]error:[/] no such file: {file}")
-        _exit(ExitCode.USAGE)
+    _readable_or_exit(file)
     result = compile_file(file, allow_outside=allow_outside)
     if result.diagnostics and result.report is not None:
         report = result.report
@@ -256,15 +264,16 @@ def plan(
             else:
                 progress.done(subtask.index + 1)
 
-        planned = plan_operation(
-            compiled,
-            load,
-            robot,
-            seed=seed,
-            first=first,
-            last=last,
-            progress=report,
-        )
+        with _user_errors():  # a scene the collision world cannot build (a mesh coal refuses)
+            planned = plan_operation(
+                compiled,
+                load,
+                robot,
+                seed=seed,
+                first=first,
+                last=last,
+                progress=report,
+            )
     console.print(plan_table(planned))
     if out is not None:
         _write_or_exit(out, plan_json(planned, timing=timing))
@@ -307,9 +316,8 @@ def run(
     _writable_or_exit(log)
     compiled, load = _compiled_or_exit(file, allow_outside)
     _check_names(compiled, first, last)
-    if resume is not None and not resume.is_file():
-        errors.print(f"[bold red]error:[/] no such run log: {resume}")
-        _exit(ExitCode.USAGE)
+    if resume is not None:
+        _readable_or_exit(resume, "run log")
     if resume is not None and resume.resolve() == log.resolve():
         errors.print("[bold red]error:[/] --resume and --log must be different files")
         _exit(ExitCode.USAGE)
@@ -324,7 +332,8 @@ def run(
             else:
                 progress.show(f"{subtask.name}: {phase}")
 
-        runner = Runner(compiled, load, robot, options, log=log, progress=report)
+        with _user_errors():  # a scene the collision world cannot build (a mesh coal refuses)
+            runner = Runner(compiled, load, robot, options, log=log, progress=report)
         terminated: list[int] = []
 
         def stop(signum: int, frame: object) -> None:
@@ -384,9 +393,7 @@ def inspect(
     from r2op.run.log_reader import read_log
     from r2op.run.render import render_summary
 
-    if not log.is_file():
-        errors.print(f"[bold red]error:[/] no such file: {log}")
-        _exit(ExitCode.USAGE)
+    _readable_or_exit(log)
     try:
         summary = read_log(log)
     except Exception as error:  # a file that is not an MCAP log at all

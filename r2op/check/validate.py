@@ -23,7 +23,9 @@ from r2op.check.rules import unknown_robot as _unknown_robot
 from r2op.compile.stacks import SubtaskConstraints
 from r2op.errors import RobotDescriptionError, RobotNotFound
 from r2op.robot.folder import RobotFolder
+from r2op.spec.codes import OUTSIDE_FOLDER
 from r2op.spec.load import LoadResult, load_operation
+from r2op.spec.paths import referenced
 
 __all__ = ["ValidationReport", "validate_file", "validate_files"]
 
@@ -70,10 +72,20 @@ _RobotKey = tuple[str, str]
 
 
 def _read_robot(
-    load: LoadResult, base_dir: Path, cache: dict[_RobotKey, RobotFolder | Diagnostic]
+    load: LoadResult,
+    base_dir: Path,
+    cache: dict[_RobotKey, RobotFolder | Diagnostic],
+    allow_outside: bool = False,
 ) -> RobotFolder | Diagnostic:
     assert load.operation is not None
     name = load.operation.robot
+    if ("/" in name or Path(name).is_absolute()) and not allow_outside:
+        _, refusal = referenced(
+            name, base_dir, base_dir, allow_outside=False, what="robot folder", folder=True
+        )
+        if refusal is not None and refusal.code == OUTSIDE_FOLDER:
+            span = load.span_of(("robot",))
+            return Diagnostic(refusal.code, Severity.ERROR, refusal.message, span, refusal.hint)
     key = (name, str(base_dir.resolve()))
     if key in cache:
         found = cache[key]
@@ -120,7 +132,7 @@ def _validate(
     robot: RobotFolder | None = None
     stacks: tuple[SubtaskConstraints, ...] = ()
     if load.operation is not None:
-        found = _read_robot(load, path.parent, cache)
+        found = _read_robot(load, path.parent, cache, allow_outside)
         robot = found if isinstance(found, RobotFolder) else None
         ctx = Context(load, robot, found if isinstance(found, Diagnostic) else None)
         diagnostics += run_rules(ctx)
@@ -148,7 +160,7 @@ def validate_file(path: Path | str, *, allow_outside: bool = False) -> Validatio
 
     Args:
         path: The operation file; diagnostics name it as given.
-        allow_outside: Allow a scene file outside the operation's folder.
+        allow_outside: Allow scene, mesh and robot paths outside the operation's folder.
 
     Returns:
         The report; problems are diagnostics, never exceptions (a crash of r2op itself is an
@@ -164,7 +176,7 @@ def validate_files(
 
     Args:
         paths: The operation files.
-        allow_outside: Allow scene files outside each operation's folder.
+        allow_outside: Allow scene, mesh and robot paths outside each operation's folder.
     """
     cache: dict[_RobotKey, RobotFolder | Diagnostic] = {}
     reports = []

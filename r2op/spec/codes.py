@@ -31,6 +31,7 @@ DUPLICATE_OBJECT: Final = "S006"
 
 FILE_NOT_FOUND: Final = "F001"
 OUTSIDE_FOLDER: Final = "F002"
+BAD_MESH: Final = "F003"
 
 CODES: Final[dict[str, str]] = {
     YAML_SYNTAX: "YAML syntax error, or an alias to an undefined anchor",
@@ -51,4 +52,6 @@ CODES: Final[dict[str, str]] = {
     DUPLICATE_OBJECT: "an object defined both in the scene and under `objects:`",
     FILE_NOT_FOUND: "a referenced file does not exist or cannot be read",
     OUTSIDE_FOLDER: "a referenced file lies outside the operation's folder",
+    BAD_MESH: "a mesh file that is not a mesh of its format, holds no triangles, or (as a "
+    "position volume) is not closed",
 }

@@ -3,7 +3,8 @@
 This is the language layer's one entry point: text → located YAML (:mod:`r2op.spec.source`)
 → models (:mod:`r2op.spec.models`) with every problem a Diagnostic, never an exception. A
 ``scene:`` given as a path is read relative to the operation file, and its diagnostics point
-into the scene file. Files outside the operation's folder are refused unless allowed.
+into the scene file. Scene and mesh paths follow :mod:`r2op.spec.paths`: relative to the file
+that names them, inside the operation's folder unless allowed, regular files.
 """
 
 from __future__ import annotations
@@ -14,11 +15,15 @@ from pathlib import Path
 
 from r2op.check.diagnostics import Diagnostic, Severity, Span, has_errors
 from r2op.spec import codes
+from r2op.spec.mesh_files import MeshFileError, open_edges, triangles
 from r2op.spec.models import MeshShape, Operation, Scene, SceneObject
+from r2op.spec.paths import Refusal, referenced
 from r2op.spec.source import (
     Limits,
     LocatedMapping,
+    LocatedNode,
     LocatedScalar,
+    LocatedSequence,
     ParseResult,
     PathElement,
     SourceTree,
@@ -111,7 +116,7 @@ def load_operation(
 
     Args:
         path: The operation file; spans name it as given.
-        allow_outside: Allow a scene file outside the operation's folder.
+        allow_outside: Allow scene, mesh and robot paths outside the operation's folder.
         limits: Bounds on size and nesting of each file; the defaults when None.
 
     Returns:
@@ -135,7 +140,7 @@ def load_operation_text(
         text: The operation's YAML.
         filename: The name spans carry.
         base_dir: The folder a scene path is relative to; the folder of ``filename`` when None.
-        allow_outside: Allow a scene file outside ``base_dir``.
+        allow_outside: Allow scene and mesh files outside ``base_dir``.
         limits: Bounds on size and nesting; the defaults when None.
     """
     parsed = parse_yaml(text, filename, limits=limits)
@@ -167,6 +172,7 @@ def _load(
     elif operation is not None and isinstance(operation.scene, Scene):
         scene = operation.scene
         diagnostics += _duplicate_objects(tree, tree, ("scene", "objects"))
+    diagnostics += _mesh_refusals(tree, folder, folder, allow_outside=allow_outside)
     ok = not has_errors(diagnostics)
     return LoadResult(
         operation if ok else None, sorted(diagnostics), tree, scene if ok else None, scene_source
@@ -181,38 +187,11 @@ def _load_scene_file(
     def refuse(code: str, message: str, hint: str | None) -> list[Diagnostic]:
         return [Diagnostic(code, Severity.ERROR, message, node.span, hint)]
 
-    try:
-        relative = Path(name)
-        target = relative if relative.is_absolute() else folder / relative
-        inside = target.resolve().is_relative_to(folder.resolve())
-        exists = target.is_file()
-    except (OSError, ValueError, RuntimeError) as exc:
-        return (
-            None,
-            None,
-            refuse(codes.FILE_NOT_FOUND, f"cannot use scene path `{name}`: {exc}", None),
-        )
-    if not allow_outside and (relative.is_absolute() or not inside):
-        return (
-            None,
-            None,
-            refuse(
-                codes.OUTSIDE_FOLDER,
-                f"scene file `{name}` is outside the operation's folder",
-                "keep scene files beside the operation (e.g. `scenes/...`), or allow files outside "
-                "its folder explicitly",
-            ),
-        )
-    if not exists:
-        return (
-            None,
-            None,
-            refuse(
-                codes.FILE_NOT_FOUND,
-                f"scene file `{name}` does not exist",
-                f"looked for `{target}`",
-            ),
-        )
+    target, refusal = referenced(
+        name, folder, folder, allow_outside=allow_outside, what="scene file"
+    )
+    if refusal is not None:
+        return None, None, refuse(refusal.code, refusal.message, refusal.hint)
     parsed = read_yaml(target, file=str(target), limits=limits)
     diagnostics = [
         d if d.span is not None else Diagnostic(d.code, d.severity, d.message, node.span, d.hint)
@@ -221,9 +200,73 @@ def _load_scene_file(
     if parsed.tree is None:
         return None, None, diagnostics
     scene, found = validate_tree(Scene, parsed.tree)
+    found += _mesh_refusals(parsed.tree, target.parent, folder, allow_outside=allow_outside)
     if scene is not None:
         scene = _meshes_from(scene, target.parent, folder)
     return parsed.tree, scene, diagnostics + found
+
+
+def _mesh_refusals(
+    tree: SourceTree, relative_to: Path, folder: Path, *, allow_outside: bool
+) -> list[Diagnostic]:
+    """An error at every ``mesh: {file: ...}`` of ``tree`` that names a file outside
+    ``folder`` (unless allowed), one that is missing, special or unreadable, or one that
+    is not a mesh (:mod:`r2op.spec.mesh_files`); a position volume's must be closed."""
+    found = []
+    for node, volume in _mesh_files(tree.root):
+        name = str(node.value)
+        target, refusal = referenced(
+            name, relative_to, folder, allow_outside=allow_outside, what="mesh file"
+        )
+        if refusal is None:
+            refusal = _mesh_problem(name, target, volume)
+        if refusal is not None:
+            found.append(
+                Diagnostic(refusal.code, Severity.ERROR, refusal.message, node.span, refusal.hint)
+            )
+    return found
+
+
+def _mesh_problem(name: str, path: Path, volume: bool) -> Refusal | None:
+    try:
+        faces = triangles(path)
+    except (MeshFileError, OSError) as error:
+        reason = error.strerror if isinstance(error, OSError) else str(error)
+        return Refusal(codes.BAD_MESH, f"mesh file `{name}` cannot be read: {reason}")
+    if faces is None:  # a format coal's loader reads that is not checked here
+        return None
+    if not faces:
+        return Refusal(codes.BAD_MESH, f"mesh file `{name}` holds no triangles")
+    open_count = open_edges(faces) if volume else 0
+    if open_count:
+        return Refusal(
+            codes.BAD_MESH,
+            f"mesh volume `{name}` is not closed: {open_count} edges are not shared by two "
+            "triangles",
+            "a position volume must enclose space: close the mesh (or use a box, sphere or "
+            "cylinder)",
+        )
+    return None
+
+
+def _mesh_files(node: LocatedNode, parent: object = None) -> list[tuple[LocatedScalar, bool]]:
+    """The ``file`` scalars of every ``mesh:`` mapping under ``node``, in source order,
+    each with whether it is a position volume (under ``position:``)."""
+    out: list[tuple[LocatedScalar, bool]] = []
+    if isinstance(node, LocatedSequence):
+        for item in node.items:
+            out += _mesh_files(item, parent)
+    elif isinstance(node, LocatedMapping):
+        for entry in node.entries:
+            value = entry.value
+            if entry.key.value == "mesh" and isinstance(value, LocatedMapping):
+                file = value.get("file")
+                if file is not None and isinstance(file.value, LocatedScalar):
+                    if isinstance(file.value.value, str) and file.value.value.strip():
+                        out.append((file.value, parent == "position"))
+                    continue
+            out += _mesh_files(value, entry.key.value)
+    return out
 
 
 def _meshes_from(scene: Scene, scene_folder: Path, folder: Path) -> Scene:

@@ -224,3 +224,39 @@ def test_seeded_runs_write_byte_identical_logs_with_source_date_epoch(tmp_path: 
     from r2op.run.log_reader import read_log
 
     assert read_log(logs[0]).run["start_time"] == "2026-12-17T00:00:00+00:00"
+
+
+@pytest.mark.parametrize("command", ["validate", "compile", "plan", "run", "inspect"])
+def test_special_files_as_input_are_refused_with_their_own_message(
+    command: str, tmp_path: Path
+) -> None:
+    import os
+
+    os.mkfifo(tmp_path / "pipe.yaml")
+    cases = {
+        str(tmp_path / "pipe.yaml"): "is a special file",
+        str(tmp_path): "is a folder",
+        str(tmp_path / "missing.yaml"): "no such file",
+    }
+    if Path("/dev/zero").exists():
+        cases["/dev/zero"] = "is a special file"
+    for path, words in cases.items():
+        done = r2op(command, path)
+        assert done.returncode == 2, (path, done.stderr)
+        assert words in done.stderr and "Traceback" not in done.stderr, (path, done.stderr)
+
+
+def test_a_mesh_the_collision_world_cannot_load_is_an_error_not_a_bug(folder: Path) -> None:
+    """A format validate does not parse (DAE) that coal's loader refuses: plan and run say
+    so and exit 2."""
+    (folder / "broken.dae").write_text("not collada")
+    text = UNREACHABLE.replace(
+        "start:",
+        "objects:\n  crate:\n    pose: {xyz: [3, 0, 0]}\n    shapes:\n"
+        "      - mesh: {file: broken.dae}\nstart:",
+    )
+    (folder / "broken.yaml").write_text(text)
+    for command, extra in (("plan", []), ("run", ["--log", str(folder / "b.mcap")])):
+        done = r2op(command, folder / "broken.yaml", *extra)
+        assert done.returncode == 2, done.stderr
+        assert "cannot load mesh" in done.stderr and "bug of r2op" not in done.stderr

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import pytest
+from spec_meshes import TETRAHEDRON_STL
 
 from r2op.spec.source import parse_yaml
 
@@ -135,3 +137,13 @@ def ctb_data() -> dict[str, Any]:
     tree = parse_yaml(CTB_OPERATION, "ctb.yaml").tree
     assert tree is not None
     return tree.to_data()
+
+
+@pytest.fixture(scope="session")
+def ctb_folder(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A folder holding the mesh the operation names (``meshes/rack_frame.stl``): load
+    the operation text with ``base_dir`` set to it."""
+    folder = tmp_path_factory.mktemp("ctb")
+    (folder / "meshes").mkdir()
+    (folder / "meshes" / "rack_frame.stl").write_text(TETRAHEDRON_STL)
+    return folder

@@ -164,8 +164,10 @@ def test_structural_mutations_of_a_valid_operation(
     check(load_operation_text(text, "op.yaml", base_dir=Path("/nonexistent")), text)
 
 
-def test_nan_survives_the_round_trip_to_a_diagnostic(ctb_data: dict[str, Any]) -> None:
+def test_nan_survives_the_round_trip_to_a_diagnostic(
+    ctb_data: dict[str, Any], ctb_folder: Path
+) -> None:
     data = _copy(ctb_data)
     data["constraints"]["argos"]["orientation"]["tolerance"] = [0.1, math.nan, 0.1]
-    result = load_operation_text(yaml.safe_dump(data), "op.yaml")
+    result = load_operation_text(yaml.safe_dump(data), "op.yaml", base_dir=ctb_folder)
     assert [d.code for d in result.diagnostics] == ["S004"]

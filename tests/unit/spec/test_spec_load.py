@@ -6,6 +6,7 @@ import os
 from pathlib import Path
 
 import pytest
+from spec_meshes import TETRAHEDRON_STL
 
 from r2op.check.diagnostics import Diagnostic, Span
 from r2op.spec.load import load_operation, load_operation_text
@@ -61,14 +62,19 @@ def test_scene_meshes_are_relative_to_the_scene_file(tmp_path: Path) -> None:
     from the operation's folder, where the planner and the collision world resolve it."""
     scene = SCENE + "  shelf:\n    shapes:\n      - mesh: {file: meshes/rack.stl}\n"
     write(tmp_path / "ops" / "scenes" / "rack.yaml", scene)
+    write(tmp_path / "ops" / "scenes" / "meshes" / "rack.stl", TETRAHEDRON_STL)
     op = write(tmp_path / "ops" / "op.yaml", OPERATION.format(scene="scenes/rack.yaml"))
     result = load_operation(op)
     assert result.diagnostics == []
     (shape,) = result.objects()["shelf"].shapes
     assert Path(shape.mesh.file) == Path("scenes/meshes/rack.stl")  # type: ignore[union-attr]
+    write(tmp_path / "m.stl", TETRAHEDRON_STL)
     inline = load_operation_text(
-        OPERATION.format(scene="{objects: {shelf: {shapes: [{mesh: {file: m.stl}}]}}}"), "o.yaml"
+        OPERATION.format(scene="{objects: {shelf: {shapes: [{mesh: {file: m.stl}}]}}}"),
+        "o.yaml",
+        base_dir=tmp_path,
     )
+    assert inline.diagnostics == []
     (shape,) = inline.objects()["shelf"].shapes
     assert shape.mesh.file == "m.stl"  # type: ignore[union-attr]
 
@@ -175,8 +181,8 @@ def test_load_operation_text_resolves_scenes_against_base_dir(tmp_path: Path) ->
     assert [d.code for d in missing.diagnostics] == ["F001"]
 
 
-def test_span_of_model_paths_including_degree_fields(ctb_text: str) -> None:
-    result = load_operation_text(ctb_text, "ctb.yaml")
+def test_span_of_model_paths_including_degree_fields(ctb_text: str, ctb_folder: Path) -> None:
+    result = load_operation_text(ctb_text, "ctb.yaml", base_dir=ctb_folder)
     assert result.ok
     assert result.span_of(("subtasks", 5, "goal", 0, "target", "rpy")) == Span(
         "ctb.yaml", 99, 51, 99, 62

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 from pydantic import ValidationError
@@ -28,8 +29,8 @@ from r2op.spec.models import (
 
 
 @pytest.fixture(scope="module")
-def ctb(ctb_text: str) -> Operation:
-    result = load_operation_text(ctb_text, "operations/ctb.yaml")
+def ctb(ctb_text: str, ctb_folder: Path) -> Operation:
+    result = load_operation_text(ctb_text, "operations/ctb.yaml", base_dir=ctb_folder)
     assert result.diagnostics == []
     assert result.operation is not None
     return result.operation
