@@ -1,8 +1,12 @@
-"""How long compiling a 200-subtask operation takes in process (budget: under 100 ms).
+"""How long compiling an operation takes (200 subtasks: under 100 ms for the compiler;
+4,800 subtasks, of which 3,000 motions: under 2 s for ``r2op compile``).
 
-The operation is the one ``benchmarks/validate.py`` generates. Two numbers: the compiler alone
-(``compile_report`` on a validated report: roots, sorts, ACM, options) and the whole of
-``compile_file`` (reading, validating and compiling), medians of R runs.
+The operation is the one ``benchmarks/validate.py`` generates (5 of every 8 subtasks are
+motions). Three numbers, medians of R runs: the compiler alone (``compile_report`` on a
+validated report: roots, sorts, ACM, options), the whole of ``compile_file`` in this process
+(reading, validating and compiling), and ``r2op compile FILE -o OUT`` as a user runs it
+(start-up and writing included; the command line tunes the garbage collector, which
+``compile_file`` in a library caller does not).
 
 Usage: ``python benchmarks/compile.py [--subtasks 200] [--repeat 9]``.
 """
@@ -11,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -48,9 +53,16 @@ def main() -> None:
         assert result.compiled is not None, result.diagnostics[:3]
         compiler = _median_ms(lambda: compile_report(report), args.repeat)
         whole = _median_ms(lambda: compile_file(path), args.repeat)
-    print(f"{args.subtasks} subtasks, median of {args.repeat} runs")
+        out = Path(folder) / "compiled.yaml"
+        command = [sys.executable, "-m", "r2op.cli", "compile", str(path), "-o", str(out)]
+        cli = _median_ms(
+            lambda: subprocess.run(command, check=True, capture_output=True), args.repeat
+        )
+    motions = sum(1 for s in result.compiled.subtasks if s.kind == "motion")
+    print(f"{args.subtasks} subtasks ({motions} motions), median of {args.repeat} runs")
     print(f"  compiler alone (compile_report):        {compiler:7.1f} ms")
     print(f"  read + validate + compile (compile_file): {whole:7.1f} ms")
+    print(f"  r2op compile -o (a process, start-up included): {cli:7.1f} ms")
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ Exit codes are decided here and only here (:class:`ExitCode`).
 from __future__ import annotations
 
 import enum
+import gc
 import json
 import signal
 from collections.abc import Callable, Iterator
@@ -490,8 +491,16 @@ def robot_gen_acm(
     console.print(f"wrote {len(pairs)} disabled pairs ({summary}) to {path}")
 
 
+GC_THRESHOLDS = (50_000, 20, 100)
+"""Garbage-collector thresholds of the command line (Python's default: 700, 10, 10). A large
+operation is hundreds of thousands of small objects that live until the command ends; the
+default collects them over and over: r2op compile of 3,000 motions took 2.4 s, 1.4 s with
+these (``benchmarks/compile.py --subtasks 4800``)."""
+
+
 def main() -> None:
     """Entry point of the ``r2op`` console script: no traceback reaches the user."""
+    gc.set_threshold(*GC_THRESHOLDS)
     try:
         app()
     except Exception as error:  # a bug of r2op, not of the operation

@@ -191,10 +191,10 @@ def compile_report(report: ValidationReport) -> CompileResult:
     compiled: list[CompiledSubtask] = []
     acm: list[AcmRule] = _start_allowances(robot, operation)
     for stacks, subtask in zip(report.stacks, operation.subtasks, strict=True):
-        acm.extend(_acm_changes(subtask))
+        acm = _extended(acm, _acm_changes(subtask))
         span = load.span_of(("subtasks", stacks.index))
         if stacks.action:
-            acm.extend(_action_allowances(robot, subtask))  # the contact the action makes
+            acm = _extended(acm, _action_allowances(robot, subtask))  # the action's contact
             compiled.append(_compile_action(operation, stacks, subtask, tuple(acm), span))
             continue
         item = _compile_motion(operation, robot, objects, stacks, subtask, tuple(acm), span)
@@ -304,7 +304,7 @@ def _compile_motion(
             w.index,
             w.contact,
             _stack(graph, root.root, (*path, *w.goal)),
-            (*acm, *_waypoint_allowances(stacks.name, w)),
+            tuple(_extended(acm, _waypoint_allowances(stacks.name, w))),
         )
         for w in stacks.waypoint_goals
     )
@@ -411,6 +411,19 @@ def _start_allowances(robot: RobotFolder, operation: Operation) -> list[AcmRule]
     effector = resolve_effector(robot, attach.link)
     patterns = effector[1].links if effector is not None and effector[1].links else (attach.link,)
     return [("allow", pattern, target, "start attach") for pattern in patterns]
+
+
+def _extended(acm: Sequence[AcmRule], rules: Iterable[AcmRule]) -> list[AcmRule]:
+    """``acm`` followed by ``rules``, each rule replacing any earlier one over the same two
+    patterns (in either order): the last rule that matches a pair decides, so the earlier
+    one never would. The ACM in force then stays as long as its distinct pattern pairs,
+    where it grew with every subtask (a 4,800-subtask compile wrote 100 MB of rules)."""
+    out = list(acm)
+    for rule in rules:
+        same = {(rule[1], rule[2]), (rule[2], rule[1])}
+        out = [r for r in out if (r[1], r[2]) not in same]
+        out.append(rule)
+    return out
 
 
 def _waypoint_allowances(subtask: str, step: WaypointGoal) -> tuple[AcmRule, ...]:

@@ -67,10 +67,13 @@ def choose_root(
         spanned: robot frames the goal constraints are relative to.
         free_floating: the robot may move with nothing held.
     """
-    subtree = set(graph.subtree(torso))
-    upper = subtree - {torso}
-    if moved and all(f in upper for f in moved) and all(f in subtree for f in spanned):
-        targets = [*moved, *(f for f in constrained if f in upper)]
+    subtree = graph.subtree_set(torso)
+    if (
+        moved
+        and all(f != torso and f in subtree for f in moved)
+        and all(f in subtree for f in spanned)
+    ):
+        targets = [*moved, *(f for f in constrained if f != torso and f in subtree)]
         return RootChoice(torso, "upper-body", _joints_towards(graph, torso, targets), False)
     if held:
         distance = graph.distances(torso)

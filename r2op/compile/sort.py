@@ -25,9 +25,10 @@ The sort knows nothing of the YAML models: it needs only ``frame``, ``base``, ``
 from __future__ import annotations
 
 import heapq
+import itertools
 import math
 from collections import deque
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Generic, Protocol, TypeVar
 
@@ -133,27 +134,23 @@ class ConstraintOrder(Generic[T]):
     global_distance: Mapping[str, int]
 
 
-def _bfs(adjacency: Mapping[str, list[str]], source: str) -> dict[str, int]:
-    distance = {source: 0}
-    queue = deque([source])
-    while queue:
-        frame = queue.popleft()
-        step = distance[frame] + 1
-        for other in adjacency[frame]:
-            if other not in distance:
-                distance[other] = step
-                queue.append(other)
-    return distance
-
-
-def _staggered_bfs(adjacency: Mapping[str, list[str]], sources: Sequence[str]) -> dict[str, int]:
-    """min over k of (distance from ``sources[k]``) + k, for every reachable frame.
+def _staggered_bfs(
+    adjacency: Mapping[str, list[str]],
+    sources: Sequence[str],
+    extra: Iterable[tuple[str, str]] = (),
+) -> dict[str, int]:
+    """min over k of (distance from ``sources[k]``) + k, for every reachable frame, in
+    ``adjacency`` plus the undirected ``extra`` edges.
 
     Fig. 3 lines 6–9 run one BFS per global constraint; this is the same map in one pass: a
     breadth-first search in which source k joins the queue when the search reaches level k.
     The queue then still holds frames in nondecreasing distance, so each frame is settled at
     its smallest value, as in Dijkstra's algorithm with unit weights.
     """
+    added: dict[str, list[str]] = {}
+    for a, b in extra:
+        added.setdefault(a, []).append(b)
+        added.setdefault(b, []).append(a)
     distance: dict[str, int] = {}
     queue: deque[str] = deque()
     k = 0
@@ -166,7 +163,7 @@ def _staggered_bfs(adjacency: Mapping[str, list[str]], sources: Sequence[str]) -
             continue
         frame = queue.popleft()
         step = distance[frame] + 1
-        for other in adjacency[frame]:
+        for other in itertools.chain(adjacency[frame], added.get(frame, ())):
             if other not in distance:
                 distance[other] = step
                 queue.append(other)
@@ -280,18 +277,18 @@ def sort_constraints(
     for c in relative_cs:
         graph.require(c.base)
 
-    k_b = graph.adjacency()  # step 1
-    d_root = _bfs(k_b, root)  # step 2
+    d_root = graph.distances(root)  # steps 1-2: K_B and a breadth-first search (cached)
     global_cs.sort(key=lambda c: _key(d_root, c.frame, c))  # step 3
 
-    if relative_cs:  # step 4
-        k_r = {frame: list(neighbours) for frame, neighbours in k_b.items()}
-        for c in relative_cs:
-            k_r[c.base].append(c.frame)
-            k_r[c.frame].append(c.base)
-    else:
-        k_r = k_b
-    d_r = _staggered_bfs(k_r, [c.frame for c in global_cs])  # step 5
+    # Steps 4-5: K_R is K_B plus an edge per relative constraint; the staggered search
+    # depends only on the global frames and those edges, so it is cached on the graph too
+    # (operations repeat the same stances: a compile of 3,000 motions makes a few dozen).
+    sources = tuple(c.frame for c in global_cs)
+    relative_edges = tuple(sorted({(c.base, c.frame) for c in relative_cs}))
+    d_r = graph.cached(
+        ("staggered", sources, relative_edges),
+        lambda: _staggered_bfs(graph.adjacency(), sources, relative_edges),
+    )
 
     relative_cs.sort(key=lambda c: _key(d_r, c.base, c))  # step 6
     relative_cs = _dependency_order(graph, relative_cs)
@@ -328,7 +325,16 @@ def frame_graph(robot: KinematicGraph, objects: Mapping[str, str | None]) -> Kin
         ValueError: an object is named like a robot frame or ``world``, or objects are
             attached to each other in a cycle.
         FrameNotFound: a parent is neither a robot frame, ``world``, nor an object.
+
+    The graph is built once per ``robot`` graph and ``objects`` and shared (with the
+    searches cached on it): do not change it.
     """
+    return robot.cached(
+        ("frame_graph", tuple(objects.items())), lambda: _frame_graph(robot, objects)
+    )
+
+
+def _frame_graph(robot: KinematicGraph, objects: Mapping[str, str | None]) -> KinematicGraph:
     graph = robot.copy()
     graph.add_frame(WORLD)
     for name in objects:

@@ -8,11 +8,14 @@ This is the input of the constraint sort and of the chain checks of the validato
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable
+from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass, field
+from typing import TypeVar
 
 from r2op.errors import FrameNotFound
 from r2op.robot.urdf import UrdfTree
+
+T = TypeVar("T")
 
 
 @dataclass(frozen=True, slots=True)
@@ -34,10 +37,16 @@ class Edge:
 
 @dataclass
 class KinematicGraph:
-    """A forest of frames with parent–child edges, queried as an undirected graph."""
+    """A forest of frames with parent–child edges, queried as an undirected graph.
+
+    Queries without extra edges (adjacency, distances from a frame, subtrees) are cached
+    until the graph changes: a compiler sorts thousands of subtasks' constraints on one
+    graph. Their results are shared: do not change them.
+    """
 
     edges: dict[str, Edge] = field(default_factory=dict)  # keyed by child frame
     frames: dict[str, None] = field(default_factory=dict)  # insertion-ordered set
+    _cache: dict[object, object] = field(default_factory=dict, repr=False, compare=False)
 
     @classmethod
     def from_urdf(cls, tree: UrdfTree) -> KinematicGraph:
@@ -55,13 +64,16 @@ class KinematicGraph:
 
     def add_frame(self, name: str) -> None:
         """Add a frame with no parent (a root)."""
-        self.frames.setdefault(name, None)
+        if name not in self.frames:
+            self.frames[name] = None
+            self._cache.clear()
 
     def add_edge(self, edge: Edge) -> None:
         """Add (or replace) the edge that places ``edge.child``."""
         self.add_frame(edge.parent)
         self.add_frame(edge.child)
         self.edges[edge.child] = edge
+        self._cache.clear()
 
     def __contains__(self, frame: object) -> bool:
         return frame in self.frames
@@ -81,7 +93,11 @@ class KinematicGraph:
         return list(self.adjacency().get(frame, ()))
 
     def adjacency(self, extra: Iterable[tuple[str, str]] = ()) -> dict[str, list[str]]:
-        """Undirected adjacency lists, plus ``extra`` undirected edges, in a stable order."""
+        """Undirected adjacency lists, plus ``extra`` undirected edges, in a stable order
+        (without ``extra``, the cached, shared lists)."""
+        extra = tuple(extra)
+        if not extra and "adjacency" in self._cache:
+            return self._cache["adjacency"]  # type: ignore[return-value]
         adjacency: dict[str, list[str]] = {frame: [] for frame in self.frames}
         for edge in self.edges.values():
             adjacency[edge.parent].append(edge.child)
@@ -89,11 +105,17 @@ class KinematicGraph:
         for a, b in extra:
             adjacency.setdefault(a, []).append(b)
             adjacency.setdefault(b, []).append(a)
+        if not extra:
+            self._cache["adjacency"] = adjacency
         return adjacency
 
     def distances(self, source: str, extra: Iterable[tuple[str, str]] = ()) -> dict[str, int]:
         """Breadth-first edge counts from ``source`` to every reachable frame."""
         self.require(source)
+        extra = tuple(extra)
+        key = ("distances", source)
+        if not extra and key in self._cache:
+            return self._cache[key]  # type: ignore[return-value]
         adjacency = self.adjacency(extra)
         distance = {source: 0}
         queue = deque([source])
@@ -103,6 +125,8 @@ class KinematicGraph:
                 if other not in distance:
                     distance[other] = distance[frame] + 1
                     queue.append(other)
+        if not extra:
+            self._cache[key] = distance
         return distance
 
     def ancestors(self, frame: str) -> list[str]:
@@ -130,14 +154,24 @@ class KinematicGraph:
 
     def moving_joints_between(self, a: str, b: str) -> list[str]:
         """Names of the moving joints on the path from ``a`` to ``b``, in order from ``a``."""
-        return [e.joint for e in self.path(a, b) if e.moves and e.joint is not None]
+        joints = self.cached(
+            ("moving joints", a, b),
+            lambda: tuple(e.joint for e in self.path(a, b) if e.moves and e.joint is not None),
+        )
+        return list(joints)
 
     def subtree(self, frame: str) -> list[str]:
         """``frame`` and all its descendants, depth first."""
         self.require(frame)
-        children: dict[str, list[str]] = {}
-        for edge in self.edges.values():
-            children.setdefault(edge.parent, []).append(edge.child)
+        return list(self.cached(("subtree", frame), lambda: tuple(self._subtree(frame))))
+
+    def subtree_set(self, frame: str) -> frozenset[str]:
+        """``frame`` and all its descendants, as a set (cached)."""
+        self.require(frame)
+        return self.cached(("subtree set", frame), lambda: frozenset(self._subtree(frame)))
+
+    def _subtree(self, frame: str) -> list[str]:
+        children = self._children()
         out: list[str] = []
         stack = [frame]
         while stack:
@@ -145,3 +179,19 @@ class KinematicGraph:
             out.append(node)
             stack.extend(reversed(children.get(node, [])))
         return out
+
+    def cached(self, key: Hashable, compute: Callable[[], T]) -> T:
+        """``compute()``, memoised under ``key`` until the graph changes (for queries of
+        other modules that depend only on the graph and ``key``)."""
+        if key not in self._cache:
+            self._cache[key] = compute()
+        return self._cache[key]  # type: ignore[return-value]
+
+    def _children(self) -> dict[str, list[str]]:
+        cached = self._cache.get("children")
+        if cached is None:
+            children: dict[str, list[str]] = {}
+            for edge in self.edges.values():
+                children.setdefault(edge.parent, []).append(edge.child)
+            self._cache["children"] = cached = children
+        return cached  # type: ignore[return-value]

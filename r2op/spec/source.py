@@ -75,12 +75,14 @@ class Limits:
     """Bounds on what a document may expand to.
 
     Attributes:
-        max_nodes: Most nodes after expanding every alias.
+        max_alias_nodes: Most nodes that aliases may add in all (each ``*name`` adds its
+            anchor's whole content): the guard against alias bombs. A document without
+            aliases is bounded by ``max_bytes`` alone, so 10,000 subtasks are fine.
         max_depth: Deepest nesting of mappings and sequences (the top mapping is depth 1).
         max_bytes: Largest file read, in bytes.
     """
 
-    max_nodes: int = 100_000
+    max_alias_nodes: int = 100_000
     max_depth: int = 64
     max_bytes: int = 8 * 1024 * 1024
 
@@ -276,7 +278,6 @@ class _Composer:
                 continue
             node: LocatedNode | None = None
             if isinstance(event, yaml.ScalarEvent):
-                self.bump(1, event)
                 node = self.scalar(event)
             elif isinstance(event, yaml.AliasEvent):
                 node = self.alias(event, len(stack))
@@ -288,7 +289,6 @@ class _Composer:
                         self.span(event.start_mark, event.end_mark),
                     )
                     raise _AbortError
-                self.bump(1, event)
                 tag = None if event.tag in (None, "!") else event.tag
                 stack.append(
                     _Frame(
@@ -320,11 +320,12 @@ class _Composer:
         return root
 
     def bump(self, nodes: int, event: yaml.Event) -> None:
+        """Count ``nodes`` added by an alias against the limit."""
         self.total += nodes
-        if self.total > self.limits.max_nodes:
+        if self.total > self.limits.max_alias_nodes:
             self.error(
                 codes.TOO_LARGE,
-                f"the document expands to more than {self.limits.max_nodes} nodes",
+                f"the document's aliases expand to more than {self.limits.max_alias_nodes} nodes",
                 self.span(event.start_mark, event.end_mark),
                 "aliases (`*name`) repeat their anchor's whole content; use fewer",
             )

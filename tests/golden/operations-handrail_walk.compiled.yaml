@@ -301,8 +301,6 @@ subtasks:
     time_limit: 10.0
   attached: {}
   acm:
-  - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right-1]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right-1]
   - [forbid, r2/left_leg/gripper/*, handrail_1, subtask swing-left-2]
@@ -319,8 +317,6 @@ subtasks:
     onto: handrail_3
   attached: {}
   acm:
-  - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right-1]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right-1]
   - [forbid, r2/left_leg/gripper/*, handrail_1, subtask swing-left-2]
@@ -339,8 +335,6 @@ subtasks:
     command: open
   attached: {}
   acm:
-  - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right-1]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right-1]
   - [forbid, r2/left_leg/gripper/*, handrail_1, subtask swing-left-2]
@@ -425,8 +419,6 @@ subtasks:
     time_limit: 10.0
   attached: {}
   acm:
-  - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right-1]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right-1]
   - [forbid, r2/left_leg/gripper/*, handrail_1, subtask swing-left-2]
@@ -525,10 +517,6 @@ subtasks:
     time_limit: 10.0
   attached: {}
   acm:
-  - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right-1]
-  - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right-1]
   - [forbid, r2/left_leg/gripper/*, handrail_1, subtask swing-left-2]
   - [forbid, r2/left_leg_foot, handrail_1, subtask swing-left-2]
   - [allow, r2/left_leg_foot, handrail_3, dock in subtask dock-left-2]
@@ -547,10 +535,6 @@ subtasks:
     onto: handrail_4
   attached: {}
   acm:
-  - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right-1]
-  - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right-1]
   - [forbid, r2/left_leg/gripper/*, handrail_1, subtask swing-left-2]
   - [forbid, r2/left_leg_foot, handrail_1, subtask swing-left-2]
   - [allow, r2/left_leg_foot, handrail_3, dock in subtask dock-left-2]

@@ -108,7 +108,6 @@ subtasks:
   acm:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
   - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
   workspace:
@@ -266,7 +265,6 @@ subtasks:
   acm:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
   - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
   workspace:
@@ -283,7 +281,6 @@ subtasks:
   acm:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
   - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_index_*, ctb, contact waypoints of subtask grab-strap]
@@ -303,12 +300,8 @@ subtasks:
   acm:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
   - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
-  - [allow, r2/right_index_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_middle_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_thumb_*, ctb, contact waypoints of subtask grab-strap]
   - [allow, r2/right_palm, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_thumb_*, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_index_*, ctb, grasp in subtask take-ctb]
@@ -441,13 +434,8 @@ subtasks:
     ctb: r2/right_palm
   acm:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
-  - [allow, r2/right_index_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_middle_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_thumb_*, ctb, contact waypoints of subtask grab-strap]
   - [allow, r2/right_palm, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_thumb_*, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_index_*, ctb, grasp in subtask take-ctb]
@@ -468,13 +456,8 @@ subtasks:
     ctb: r2/right_palm
   acm:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
-  - [allow, r2/right_index_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_middle_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_thumb_*, ctb, contact waypoints of subtask grab-strap]
   - [allow, r2/right_palm, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_thumb_*, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_index_*, ctb, grasp in subtask take-ctb]
@@ -586,13 +569,8 @@ subtasks:
   attached: {}
   acm:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
-  - [allow, r2/right_index_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_middle_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_thumb_*, ctb, contact waypoints of subtask grab-strap]
   - [allow, r2/right_palm, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_thumb_*, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_index_*, ctb, grasp in subtask take-ctb]
@@ -672,13 +650,8 @@ subtasks:
   attached: {}
   acm:
   - [allow, r2/left_leg_foot, handrail_1, start attach]
-  - [allow, r2/left_leg/gripper/*, handrail_1, start attach]
-  - [allow, r2/right_leg/gripper/*, handrail_2, subtask approach-rack]
   - [allow, r2/right_leg_foot, handrail_2, dock in subtask dock-right]
   - [allow, r2/right_leg/gripper/*, handrail_2, dock in subtask dock-right]
-  - [allow, r2/right_index_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_middle_*, ctb, contact waypoints of subtask grab-strap]
-  - [allow, r2/right_thumb_*, ctb, contact waypoints of subtask grab-strap]
   - [allow, r2/right_palm, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_thumb_*, ctb, grasp in subtask take-ctb]
   - [allow, r2/right_index_*, ctb, grasp in subtask take-ctb]

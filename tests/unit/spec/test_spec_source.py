@@ -187,10 +187,16 @@ def test_billion_laughs_is_refused_at_the_node_limit() -> None:
     assert found[0][0] == 6  # the first line whose aliases cross 100,000 nodes
 
 
-def test_node_limit_counts_expanded_aliases() -> None:
-    text = "a: &a [1, 2, 3]\nb: [*a, *a]\n"
-    assert problems(text, Limits(max_nodes=100)) == []
-    assert [c for *_, c in problems(text, Limits(max_nodes=12))] == ["Y004"]
+def test_node_limit_counts_the_nodes_aliases_add() -> None:
+    text = "a: &a [1, 2, 3]\nb: [*a, *a]\n"  # each alias adds the anchor's 4 nodes
+    assert problems(text, Limits(max_alias_nodes=8)) == []
+    assert [c for *_, c in problems(text, Limits(max_alias_nodes=7))] == ["Y004"]
+
+
+def test_a_large_document_without_aliases_is_limited_by_its_size_only() -> None:
+    subtask = "  - {name: s%d, goal: {pose: stow}}\n"
+    text = "subtasks:\n" + "".join(subtask % k for k in range(10_000))  # ~40,000 nodes
+    assert problems(text, Limits(max_alias_nodes=10)) == []
 
 
 def test_recursive_alias_is_refused() -> None:
