@@ -292,6 +292,14 @@ def plan(
         _exit(ExitCode.PLANNING_FAILED)
 
 
+class ViolationChoice(enum.StrEnum):
+    """What a path constraint exceeded on the measured samples does (``RunOptions``)."""
+
+    stop_held = "stop-held"
+    stop = "stop"
+    warn = "warn"
+
+
 @app.command()
 def run(
     file: Annotated[Path, typer.Argument(help="The operation file.", show_default=False)],
@@ -307,6 +315,13 @@ def run(
     force: Annotated[
         bool, typer.Option(help="Resume even when the operation changed since the log.")
     ] = False,
+    on_violation: Annotated[
+        ViolationChoice,
+        typer.Option(
+            help="A path constraint exceeded on the measured samples: stop-held stops for "
+            "fixed links and ARGOS and warns for the others, stop stops for any, warn goes on."
+        ),
+    ] = ViolationChoice.stop_held,
 ) -> None:
     """Plan and execute every subtask on the simulated R2, each from the measured state."""
     from r2op.progress import SubtaskProgress
@@ -324,7 +339,14 @@ def run(
         _exit(ExitCode.USAGE)
     with _user_errors():
         robot = Robot(compiled.robot)  # the robot folder the operation was validated against
-    options = RunOptions(seed=seed, first=first, last=last, realtime=realtime, force=force)
+    options = RunOptions(
+        seed=seed,
+        first=first,
+        last=last,
+        realtime=realtime,
+        force=force,
+        on_violation=on_violation.value,
+    )
     with SubtaskProgress(errors, len(compiled.subtasks), "running") as progress:
 
         def report(subtask: CompiledSubtask, phase: str) -> None:
@@ -362,6 +384,11 @@ def run(
             signal.signal(signal.SIGTERM, previous)
     console.print(run_table(outcome))
     errors.print(f"run log: {log} (r2op inspect {log})")
+    for record in outcome.records:
+        if record.status == "violated":
+            errors.print(
+                f"[bold yellow]warning:[/] subtask {record.name!r}: {escape(record.message or '')}"
+            )
     if outcome.status == "ok":
         return
     done = outcome.last_completed

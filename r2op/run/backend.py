@@ -24,7 +24,9 @@ from r2op.errors import NameNotFoundError, R2opError
 from r2op.run.trajectory import Trajectory
 
 FloatArray = npt.NDArray[np.float64]
-FaultKind = Literal["safety", "collision", "limit", "grasp", "hold", "start", "monitor"]
+FaultKind = Literal[
+    "safety", "collision", "limit", "grasp", "hold", "start", "monitor", "constraint"
+]
 GripperCommand = Literal["open", "close"]
 Status = Literal["ok", "fault"]
 
@@ -46,7 +48,8 @@ class Fault:
     Attributes:
         kind: ``safety`` (ARGOS band), ``collision``, ``limit`` (joint position/velocity),
             ``grasp`` (capture failed), ``hold`` (a held gripper pulled off its handrail),
-            ``start`` (trajectory does not start at the measured state) or ``monitor``.
+            ``start`` (trajectory does not start at the measured state), ``monitor`` or
+            ``constraint`` (a path constraint exceeded on the measured samples).
         message: what happened, for people.
         time: simulation time of the fault [s].
         subtask: label of the subtask being executed.

@@ -458,7 +458,7 @@ class RunLogWriter:
         subtask: str,
         index: int,
         event: Literal["start", "end", "run_end"],
-        status: Literal["running", "ok", "fault", "skipped", "interrupted", "error"],
+        status: Literal["running", "ok", "violated", "fault", "skipped", "interrupted", "error"],
         message: str = "",
         duration: float = 0.0,
     ) -> None:

@@ -65,7 +65,13 @@ def run_table(result: RunResult) -> Table:
     return table
 
 
-_STATUS_STYLE = {"ok": "green", "fault": "red", "error": "red", "interrupted": "yellow"}
+_STATUS_STYLE = {
+    "ok": "green",
+    "violated": "yellow",
+    "fault": "red",
+    "error": "red",
+    "interrupted": "yellow",
+}
 
 
 def render_summary(log: RunLog, *, worst: int = 10) -> RenderableType:

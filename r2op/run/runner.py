@@ -26,10 +26,10 @@ from r2op.compile.compiler import CompiledOperation, CompiledSubtask
 from r2op.compile.output import changed_subtasks, fingerprint, subtask_fingerprints, to_json
 from r2op.compile.stacks import resolve_effector
 from r2op.errors import R2opError
-from r2op.plan.constraints import BoundConstraint, bind
+from r2op.plan.constraints import bind
 from r2op.plan.operation import PlanningTime, SubtaskPlan, SubtaskPlanner, acm_of
 from r2op.plan.planner import PlannerOptions
-from r2op.plan.resolve import resolve_stack
+from r2op.plan.resolve import resolve
 from r2op.robot.collision import Box, Capsule, Cylinder, Sphere, robot_shape
 from r2op.robot.collision import Shape as CollisionShapeType
 from r2op.robot.model import Robot
@@ -43,7 +43,8 @@ from r2op.spec import models as spec
 from r2op.spec.load import LoadResult
 
 FloatArray = npt.NDArray[np.float64]
-RecordStatus = Literal["ok", "planning_failed", "fault", "skipped"]
+RecordStatus = Literal["ok", "violated", "planning_failed", "fault", "skipped"]
+ViolationPolicy = Literal["stop-held", "stop", "warn"]
 RunStatus = Literal["ok", "planning_failed", "fault", "interrupted", "io_error", "error"]
 
 
@@ -60,6 +61,14 @@ class RunOptions:
         log_rate: rate [Hz] at which measured states are logged and checked.
         planner: planner options (time limit and seed come from the operation).
         force: resume from a log of a changed operation (its subtasks' fingerprints differ).
+        on_violation: what a path constraint exceeded on the measured samples (by more than
+            ``violation_allowance``) does: ``stop-held`` (default) stops the run with a
+            ``constraint`` fault when it is a fixed link or a constraint on the frame the
+            gimbal holds (ARGOS), and marks the subtask ``violated`` otherwise; ``stop``
+            stops for any; ``warn`` marks the subtask ``violated`` and goes on.
+        violation_allowance: measured excess tolerated beyond each constraint's own volume
+            and tolerance (position [m], orientation [rad]): the simulator's sensing and
+            compliance, not the constraint's margin.
     """
 
     seed: int | None = None
@@ -70,6 +79,39 @@ class RunOptions:
     log_rate: float = 50.0
     planner: PlannerOptions = field(default_factory=PlannerOptions)
     force: bool = False
+    on_violation: ViolationPolicy = "stop-held"
+    violation_allowance: tuple[float, float] = (1e-3, 1e-3)
+
+
+@dataclass(frozen=True)
+class Exceeded:
+    """A path constraint exceeded on the measured samples of an execution.
+
+    Attributes:
+        constraint: its name (``fixed r2/left_leg/gripper/tip``, ``argos``, ...).
+        value: the worst excess beyond its volume or tolerance [m or rad].
+        unit: ``m`` (position) or ``rad`` (orientation).
+        time: when the excess first passed the allowance [s].
+        held: a fixed link, or a constraint on the frame the gimbal holds (ARGOS).
+        q: the measured configuration then.
+    """
+
+    constraint: str
+    value: float
+    unit: str
+    time: float
+    held: bool
+    q: FloatArray
+
+    def __str__(self) -> str:
+        shown = self.value * 1e3
+        unit = "mm" if self.unit == "m" else "mrad"
+        kind = "position" if self.unit == "m" else "orientation"
+        return f"{self.constraint} {kind} exceeded by {shown:.2f} {unit} (measured)"
+
+    def fault(self, subtask: str) -> Fault:
+        """The ``constraint`` fault that stops a run for it."""
+        return Fault("constraint", str(self), self.time, subtask, value=self.value, q=self.q)
 
 
 @dataclass(frozen=True)
@@ -80,14 +122,16 @@ class SubtaskRecord:
         index: position in the operation.
         name: the subtask.
         kind: ``motion`` or ``action``.
-        status: ``ok``, ``planning_failed``, ``fault`` or ``skipped``.
+        status: ``ok``, ``violated`` (completed, a path constraint exceeded on the measured
+            samples: see :attr:`RunOptions.on_violation`), ``planning_failed``, ``fault`` or
+            ``skipped``.
         plan_seconds: wall time planning it [s].
         executed_seconds: robot time executing it [s].
         execution_wall_seconds: wall time from the end of its planning to its end [s]:
             execution, checks, actions and logging.
         worst_position: worst path-stack position violation on the measured samples [m].
         worst_orientation: the same for orientation [rad].
-        message: why it failed.
+        message: why it failed, or which path constraints it exceeded.
         planning: where the planning time went (goal sampling, search, densification,
             timing).
         hint: what the user could change, for a planning failure the planner could explain.
@@ -419,7 +463,7 @@ class Runner:
                 state = self._measured(backend, state)
                 record, state = self._run_subtask(subtask, state, backend, writer)
                 records.append(record)
-                if record.status != "ok":
+                if record.status not in ("ok", "violated"):
                     status = "planning_failed" if record.status == "planning_failed" else "fault"
                     message = f"subtask {subtask.name}: {record.message}"
         except KeyboardInterrupt as stop:  # Ctrl-C, or a termination the caller turned into one
@@ -512,6 +556,7 @@ class Runner:
         self._report(subtask, "executing")
         executing = time.perf_counter()
         worst = [0.0, 0.0]
+        violations: list[Exceeded] = []
         executed = 0.0
         world = self.planner.collision_world(subtask, state)
         path_subtask = self.planner.path_source(subtask)
@@ -538,7 +583,11 @@ class Runner:
                 writer.write_execution(
                     result, self.tree, self.robot.joint_names, rate=self.options.log_rate
                 )
-            self._check_path(subtask.name, path_subtask, state, result, writer, worst)
+            exceeded = self._check_path(subtask.name, path_subtask, state, result, writer, worst)
+            violations += exceeded
+            stopping = [e for e in exceeded if self._stops(e)]
+            if result.fault is None and stopping:
+                result = replace(result, fault=stopping[0].fault(subtask.name))
             if result.fault is not None:
                 record = self._faulted(subtask, plan.seconds, executed, worst, result.fault, writer)
                 return replace(
@@ -556,23 +605,39 @@ class Runner:
             for event in backend.events():
                 writer.write_log(event.time, event.message, event.level)
         measured = backend.state()
+        status: Literal["ok", "violated"] = "violated" if violations else "ok"
+        message = "; ".join(str(v) for v in violations) or None
         if writer is not None:
+            for violation in violations:
+                writer.write_log(violation.time, f"{subtask.name}: {violation}", "warning")
             writer.write_checkpoint(subtask.index, subtask.name, measured)
             writer.write_subtask(
-                measured.time, subtask.name, subtask.index, "end", "ok", duration=executed
+                measured.time,
+                subtask.name,
+                subtask.index,
+                "end",
+                status,
+                message or "",
+                duration=executed,
             )
         self._report(subtask, "done")
         return SubtaskRecord(
             subtask.index,
             subtask.name,
             subtask.kind,
-            "ok",
+            status,
             plan.seconds,
             executed,
             worst[0],
             worst[1],
+            message,
             execution_wall_seconds=time.perf_counter() - executing,
         ), state
+
+    def _stops(self, exceeded: Exceeded) -> bool:
+        """Whether the run policy stops the run for ``exceeded``."""
+        policy = self.options.on_violation
+        return policy == "stop" or (policy == "stop-held" and exceeded.held)
 
     def _faulted(
         self,
@@ -637,10 +702,10 @@ class Runner:
         result: ExecutionResult,
         writer: RunLogWriter | None,
         worst: list[float],
-    ) -> None:
+    ) -> list[Exceeded]:
         """Path-stack violations on every measured sample (the worst kept in ``worst``),
         logged at the log rate as the worst since the previous message, so that the log's
-        worst is the run's.
+        worst is the run's; returns the constraints exceeded by more than the allowance.
 
         Constraint errors are distances outside the volume [m] and beyond the tolerance
         [rad] (0 = satisfied); ``argos tilt`` is the torso's roll/pitch from level [rad]
@@ -648,23 +713,43 @@ class Runner:
         """
         n = len(result.times)
         if n == 0:
-            return
+            return []
         kin = self.planner.kin
         kin.update(state.q)
-        bound: list[BoundConstraint] = []
-        if subtask is not None:
-            globals_, relatives = resolve_stack(subtask.path_stack, state, kin, self.planner.folder)
-            bound = [bind(kin.robot, c) for c in (*globals_, *relatives)]
         simulation = self.options.simulation
+        entries = subtask.path_stack if subtask is not None else ()
+        bound = [bind(kin.robot, resolve(e, state, kin, self.planner.folder)) for e in entries]
+        held = [
+            e.entry.origin == "fixed" or e.entry.frame == simulation.gimbal_frame for e in entries
+        ]
         gimbal = self.robot.frame_id(simulation.gimbal_frame)
         ids = [gimbal, *(f for c in bound for f in (c.frame_id, c.base_id) if f is not None)]
         placements = kin.placements(result.q, ids)
         violations = [c.violations_many(placements, n) for c in bound]
-        for position, orientation in violations:
+        exceeded = []
+        allowance = self.options.violation_allowance
+        for c, is_held, (position, orientation) in zip(bound, held, violations, strict=True):
             worst[0] = max(worst[0], float(position.max()))
             worst[1] = max(worst[1], float(orientation.max()))
+            for values, unit, limit in (
+                (position, "m", allowance[0]),
+                (orientation, "rad", allowance[1]),
+            ):
+                over = np.flatnonzero(values > limit)
+                if len(over):
+                    first = int(over[0])
+                    exceeded.append(
+                        Exceeded(
+                            c.name,
+                            float(values.max()),
+                            unit,
+                            float(result.times[first]),
+                            is_held,
+                            np.array(result.q[first]),
+                        )
+                    )
         if writer is None:
-            return
+            return exceeded
         step = max(1, round(simulation.rate / self.options.log_rate))
         logged = np.array(sorted({*range(0, n, step), n - 1}))
         starts = np.concatenate([[0], logged[:-1] + 1])  # each message: (previous, this]
@@ -682,6 +767,7 @@ class Runner:
         for row, i in enumerate(logged.tolist()):
             errors = [ConstraintError(name, v[row], limit, u) for name, v, limit, u in columns]
             writer.write_constraints(float(result.times[i]), label, errors)
+        return exceeded
 
     def _pace(self, duration: float, began: float) -> None:
         if self.options.realtime:

@@ -260,3 +260,28 @@ def test_a_mesh_the_collision_world_cannot_load_is_an_error_not_a_bug(folder: Pa
         done = r2op(command, folder / "broken.yaml", *extra)
         assert done.returncode == 2, done.stderr
         assert "cannot load mesh" in done.stderr and "bug of r2op" not in done.stderr
+
+
+def test_a_measured_violation_is_never_ok(tmp_path: Path) -> None:
+    """The tutorial's experiment: ARGOS held level in the world instead of relative to the
+    stance foot. The gimbal drifts, the measured torso leaves the tolerance: by default the
+    run stops with a constraint fault (exit 4); with ``--on-violation warn`` the subtask is
+    ``violated``, a warning says by how much, and the next subtask cannot start (exit 3)."""
+    shutil.copytree(REPO / "operations" / "scenes", tmp_path / "scenes")
+    text = (REPO / "operations" / "ctb_retrieval.yaml").read_text()
+    level = "    relative_to: world\n    target: {rpy_deg: [180, 0, 0]}\n"
+    edited = text.replace("    relative_to: r2/left_leg/gripper/tip\n", level, 1)
+    assert edited != text
+    operation = tmp_path / "argos_in_world.yaml"
+    operation.write_text(edited)
+    stopped = r2op("run", operation, "--log", tmp_path / "a.mcap")
+    assert stopped.returncode == 4, stopped.stderr
+    assert "constraint fault: argos orientation exceeded by" in stopped.stderr
+    warned = r2op("run", operation, "--log", tmp_path / "b.mcap", "--on-violation", "warn")
+    assert warned.returncode == 3, warned.stderr
+    assert "warning: subtask 'approach-rack': argos orientation exceeded by" in warned.stderr
+    assert "violated" in warned.stdout
+    from r2op.run.log_reader import read_log
+
+    log = read_log(tmp_path / "b.mcap")
+    assert [s.status for s in log.subtasks][:1] == ["violated"]

@@ -168,7 +168,9 @@ SUBTASK = _root(
             "subtask": {"type": "string"},
             "index": {"type": "integer", "minimum": -1},
             "event": {"enum": ["start", "end", "run_end"]},
-            "status": {"enum": ["running", "ok", "fault", "skipped", "interrupted", "error"]},
+            "status": {
+                "enum": ["running", "ok", "violated", "fault", "skipped", "interrupted", "error"]
+            },
             "message": {"type": "string"},
             "duration": {"type": "number", "minimum": 0, "description": "[s]"},
         }
@@ -217,7 +219,18 @@ FAULT = _root(
     _object(
         {
             "timestamp": TIME,
-            "kind": {"enum": ["safety", "collision", "limit", "grasp", "hold", "start", "monitor"]},
+            "kind": {
+                "enum": [
+                    "safety",
+                    "collision",
+                    "limit",
+                    "grasp",
+                    "hold",
+                    "start",
+                    "monitor",
+                    "constraint",
+                ]
+            },
             "message": {"type": "string"},
             "time": {"type": "number", "description": "[s]"},
             "subtask": {"type": "string"},
