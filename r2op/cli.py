@@ -427,6 +427,13 @@ def inspect(
     except Exception as error:  # a file that is not an MCAP log at all
         errors.print(f"[bold red]error:[/] {log} is not a readable r2op run log: {error}")
         _exit(ExitCode.USAGE)
+    if "r2op.run" not in summary.metadata:  # every r2op log starts with it, even a killed one
+        why = f" ({summary.problem})" if summary.problem else ""
+        errors.print(
+            f"[bold red]error:[/] {escape(str(log))} is not an r2op run log: it has no "
+            f"r2op.run metadata{escape(why)}"
+        )
+        _exit(ExitCode.USAGE)
     console.print(render_summary(summary))
 
 

@@ -217,27 +217,41 @@ def _scan(path: Path, topics: set[str] | None = None) -> _Records:
 def iter_messages(path: str | Path, topics: Iterable[str] | None = None) -> Iterator[LogMessage]:
     """Every message of a run log in log-time order, also from a killed writer's file.
 
-    A closed file is read with ``mcap.reader.make_reader`` (indexed); a file without a
-    footer is read linearly up to its last complete chunk.
+    A closed file is read with ``mcap.reader.make_reader`` (indexed, every chunk's CRC
+    checked); a file without a footer, or one whose chunks do not all check out, is read
+    linearly, keeping the chunks before the first damaged one.
     """
     path = Path(path)
     wanted = None if topics is None else set(topics)
+    indexed = _indexed(path, wanted)
+    if indexed is not None:
+        yield from indexed
+        return
+    yield from sorted(_scan(path, wanted).messages, key=lambda m: m.time)
+
+
+def _indexed(path: Path, wanted: set[str] | None) -> list[LogMessage] | None:
+    """The messages of a closed, undamaged file through its index, else ``None``."""
     with path.open("rb") as stream:
-        reader = make_reader(stream)
+        reader = make_reader(stream, validate_crcs=True)
         try:
             summary = reader.get_summary()
         except Exception:  # no footer: a killed writer's file
-            summary = None
-        if summary is not None and summary.chunk_indexes:
-            for schema, channel, record in reader.iter_messages(topics=wanted):
-                yield LogMessage(
+            return None
+        if summary is None or not summary.chunk_indexes:
+            return None
+        try:
+            return [
+                LogMessage(
                     channel.topic,
                     "" if schema is None else schema.name,
                     record.log_time / 1e9,
                     json.loads(record.data),
                 )
-            return
-    yield from sorted(_scan(path, wanted).messages, key=lambda m: m.time)
+                for schema, channel, record in reader.iter_messages(topics=wanted)
+            ]
+        except Exception:  # a chunk whose CRC (or compression) does not check out
+            return None
 
 
 def read_log(path: str | Path) -> RunLog:

@@ -36,8 +36,10 @@ def _at_repo(monkeypatch: pytest.MonkeyPatch) -> None:
 def test_examples_compile_to_their_golden_output(path: Path) -> None:
     text = to_yaml(_compiled(path))
     golden = GOLDEN / f"{path.parent.name}-{path.stem}.compiled.yaml"
-    if os.environ.get("R2OP_UPDATE_GOLDEN") == "1":
-        golden.write_text(text, encoding="utf-8")
+    updating = os.environ.get("R2OP_UPDATE_GOLDEN") == "1"
+    if updating and (not golden.is_file() or golden.read_text(encoding="utf-8") != text):
+        golden.write_text(text, encoding="utf-8")  # never a silent pass: review the diff
+        pytest.fail(f"wrote {golden.name}; review its diff, then run without the variable")
     assert golden.is_file(), f"no golden file; run with R2OP_UPDATE_GOLDEN=1 to write {golden}"
     assert text == golden.read_text(encoding="utf-8"), (
         f"{path.name} compiles differently from {golden.name}; if intended, regenerate with "

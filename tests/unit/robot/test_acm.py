@@ -118,3 +118,15 @@ def test_patterns_resolve_over_a_robot_sized_world() -> None:
     matrix = acm.matrix(names)
     assert matrix[names.index("object_15"), names.index("r2/link_3")]
     assert not matrix[names.index("object_12"), names.index("r2/link_3")]
+
+
+def test_a_pattern_matches_whole_names_only() -> None:
+    """``palm`` names the body ``palm``, not every body whose name contains it."""
+    from r2op.robot.acm import matches
+
+    assert matches("palm", "palm")
+    assert not matches("palm", "r2/left_palm")
+    assert not matches("r2/left", "r2/left_palm")
+    assert matches("*palm", "r2/left_palm") and matches("r2/left_*", "r2/left_palm")
+    acm = AllowedCollisionMatrix().allow("palm", "ctb")
+    assert not acm.allowed("r2/left_palm", "ctb")

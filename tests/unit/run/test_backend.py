@@ -460,6 +460,10 @@ def _stepped(sim: SimulatedR2, trajectory: Trajectory) -> np.ndarray:
     model, data = sim._kin.model, sim._kin.data
     qj, nominal = sim._qj.copy(), sim._base_nominal
     theta, delta = sim._theta.copy(), sim._delta.copy()
+    # The documented rule, from the public state: the drift is scaled down with two or more
+    # handrails held, and a single stance leg sags (not the simulator's own gain).
+    held = len(sim.state().holds)
+    gain = 1.0 if held <= 1 else opts.double_support_drift_scale
     out = [sim.state().q.copy()]
     for k in range(1, steps + 1):
         command = trajectory.sample(k * dt)
@@ -483,12 +487,12 @@ def _stepped(sim: SimulatedR2, trajectory: Trajectory) -> np.ndarray:
         target = target if norm <= opts.argos_max_drift else target * opts.argos_max_drift / norm
         theta = theta + beta * (target - theta)
         pivot = gimbal_point if sim._anchor is None else sim._anchor[1].translation
-        if len(sim._holds) == 1:
+        if held == 1:
             lever = com - pivot
             sag = opts.leg_compliance * math.hypot(lever[0], lever[1]) + sim._noise_delta
             sag = min(max(sag, 0.0), opts.leg_deflection_max)
             delta = delta + beta * (np.array([0.0, 0.0, -sag]) - delta)
-        rotation = pin.exp3(sim._drift_gain * (theta - sim._theta_bias))
+        rotation = pin.exp3(gain * (theta - sim._theta_bias))
         drift = pin.SE3(rotation, pivot - rotation @ pivot)
         base = pin.SE3(np.eye(3), delta - sim._delta_bias) * drift * nominal
         out.append(np.concatenate([pin.SE3ToXYZQUAT(base), qj]))
