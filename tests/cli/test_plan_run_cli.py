@@ -285,3 +285,51 @@ def test_a_measured_violation_is_never_ok(tmp_path: Path) -> None:
 
     log = read_log(tmp_path / "b.mcap")
     assert [s.status for s in log.subtasks][:1] == ["violated"]
+
+
+def _unprivileged() -> list[str] | None:
+    """A command prefix that runs as ``nobody`` (root may write anywhere), or ``None``."""
+    import os
+
+    if os.geteuid() != 0:
+        return []
+    setpriv = shutil.which("setpriv")
+    if setpriv is None:
+        return None
+    prefix = [setpriv, "--reuid=65534", "--regid=65534", "--clear-groups", "--"]
+    probe = subprocess.run(  # the checkout may sit in a folder only root can enter
+        [*prefix, *r2op_command("--help")], capture_output=True, timeout=120, cwd="/"
+    )
+    return prefix if probe.returncode == 0 else None
+
+
+def test_a_read_only_folder_is_refused_before_any_work_as_a_normal_user() -> None:
+    import os
+    import tempfile
+
+    prefix = _unprivileged()
+    if prefix is None:
+        pytest.skip("cannot run r2op as an unprivileged user here")
+    folder = Path(tempfile.mkdtemp(prefix="r2op-ro-", dir="/tmp"))
+    try:
+        folder.chmod(0o755)
+        shutil.copytree(REPO / "operations" / "scenes", folder / "scenes")
+        shutil.copy(REPO / "operations" / "first_reach.yaml", folder / "op.yaml")
+        (folder / "ro").mkdir(mode=0o555)
+        (folder / "ro").chmod(0o555)
+        for command, option, name in (("plan", "-o", "p.json"), ("run", "--log", "k.mcap")):
+            target = folder / "ro" / name
+            done = subprocess.run(
+                [*prefix, *r2op_command(command, str(folder / "op.yaml"), option, str(target))],
+                capture_output=True,
+                text=True,
+                timeout=300,
+                cwd=folder,
+                env={**os.environ, "HOME": str(folder)},
+            )
+            assert done.returncode == 2, done.stderr
+            assert f"cannot write {target}: folder {target.parent} is not writable" in done.stderr
+            assert done.stdout == ""
+    finally:
+        (folder / "ro").chmod(0o755)
+        shutil.rmtree(folder)
