@@ -194,16 +194,28 @@ Progress = Callable[[CompiledSubtask, str], None]
 """Called with a subtask and a phase: ``planning``, ``executing``, ``acting`` or ``done``."""
 
 
-def sim_objects(state: WorldState) -> list[SimObject]:
+def sim_objects(state: WorldState, start_grasp: str | None = None) -> list[SimObject]:
     """The simulator's objects: handrails (any object with a ``grasp`` frame and no waypoint
-    sets) are fixed, the others movable, graspable where their waypoint sets make contact."""
+    sets) are fixed, the others movable, graspable where their waypoint sets make contact.
+
+    ``start_grasp`` is what ``start.attach.to`` names (an object, or one of its frames): the
+    robot starts holding it there, so it is a grasp frame too (the object's origin is called
+    ``origin``), and an object without waypoint sets is then fixed, a handrail.
+    """
+    start_object, start_frame = (None, None) if start_grasp is None else state.split(start_grasp)
     objects = []
     for name, obj in state.objects.items():
         pose = np.array(state.poses[name]) if name in state.poses else np.eye(4)
-        if "grasp" in obj.frames and not obj.waypoints:
-            objects.append(SimObject(name, pose, {"grasp": pose_matrix(obj.frames["grasp"])}, True))
+        extra = {}
+        if name == start_object and start_grasp is not None:
+            extra[start_frame or "origin"] = state.frame_in_object(start_grasp)
+        if ("grasp" in obj.frames or name == start_object) and not obj.waypoints:
+            grasps = {**extra}
+            if "grasp" in obj.frames:
+                grasps["grasp"] = pose_matrix(obj.frames["grasp"])
+            objects.append(SimObject(name, pose, grasps, True))
             continue
-        grasps = {}
+        grasps = dict(extra)
         for set_name, waypoints in obj.waypoints.items():
             for waypoint in waypoints.sequence:
                 if waypoint.contact:
@@ -298,6 +310,8 @@ class Runner:
         start = self.planner.initial_state(load)
         self.planner.kin.update(start.q)  # the gimbal is level at the operation's start
         self._level = self.planner.kin.pose(self.options.simulation.gimbal_frame)[:3, :3]
+        attach = compiled.operation.start.attach
+        self._start_grasp = None if attach is None else attach.to
 
     # ------------------------------------------------------------------------ set-up
 
@@ -308,7 +322,7 @@ class Runner:
         start gripper on its handrail (or, resuming, of re-closing the recorded grips)."""
         options = replace(self.options.simulation, seed=self._seed())
         if checkpoint is None:
-            sim = SimulatedR2(self.robot, state.q, sim_objects(state), options)
+            sim = SimulatedR2(self.robot, state.q, sim_objects(state, self._start_grasp), options)
             attach = self.compiled.operation.start.attach
             fault = None
             if attach is not None:
@@ -316,7 +330,10 @@ class Runner:
             sim.events()
             return sim, fault
         poses = {k: np.array(v) for k, v in checkpoint["object_poses"].items()}
-        objects = [replace(o, pose=poses.get(o.name, o.pose)) for o in sim_objects(state)]
+        objects = [
+            replace(o, pose=poses.get(o.name, o.pose))
+            for o in sim_objects(state, self._start_grasp)
+        ]
         q = np.array(checkpoint["q"])
         stamp = checkpoint.get("timestamp", {"sec": 0, "nsec": 0})
         clock = int(stamp["sec"]) + int(stamp["nsec"]) / 1e9  # the log's time goes on

@@ -718,7 +718,9 @@ class Subtask(Model):
 
 
 class Attach(Model):
-    """Places the floating base: the robot link sits exactly on the frame."""
+    """Places the floating base: the robot link sits exactly on the frame and holds it there
+    (any frame of an object without waypoint sets, its origin included: the run starts
+    with the link closed on it)."""
 
     link: FrameName = Field(description="The robot link, e.g. `r2/left_leg/gripper/tip`.")
     to: FrameName = Field(description="The frame it sits on, e.g. `handrail_1/grasp`.")

@@ -15,7 +15,7 @@ import pytest
 from r2op.compile.compiler import compile_file
 from r2op.robot.model import Robot
 from r2op.run.log_reader import iter_messages, read_log
-from r2op.run.runner import Runner, RunResult
+from r2op.run.runner import Runner, RunOptions, RunResult
 
 pytestmark = pytest.mark.slow
 
@@ -24,13 +24,13 @@ OPERATIONS = REPO / "operations"
 SAFETY_BAND = math.radians(3.0)
 
 
-def _run(path: Path, log: Path) -> RunResult:
+def _run(path: Path, log: Path, options: RunOptions | None = None) -> RunResult:
     result = compile_file(path)
     assert result.compiled is not None and result.report is not None, [
         str(d) for d in result.diagnostics
     ]
     robot = Robot.load(result.compiled.robot.name)
-    return Runner(result.compiled, result.report.load, robot, log=log).run()
+    return Runner(result.compiled, result.report.load, robot, options, log=log).run()
 
 
 def _worst_errors(log: Path) -> dict[tuple[str, str], float]:
@@ -91,7 +91,9 @@ def test_the_palms_keep_their_relative_pose_during_the_carry(
 
 def test_a_torso_locked_to_the_world_fails_after_drift(tmp_path: Path) -> None:
     """The paper's lesson: the same limit written against the world instead of the stance
-    foot is violated by the drift before the next subtask can start."""
+    foot is violated by the drift. Measured during the approach, it stops the run there with
+    a constraint fault (ARGOS is held: the default policy stops); when only warned about,
+    the next subtask cannot start."""
     shutil.copytree(OPERATIONS / "scenes", tmp_path / "scenes")
     text = (OPERATIONS / "ctb_retrieval.yaml").read_text(encoding="utf-8")
     relative = "    relative_to: r2/left_leg/gripper/tip\n    orientation: {tolerance: [0.005"
@@ -104,11 +106,15 @@ def test_a_torso_locked_to_the_world_fails_after_drift(tmp_path: Path) -> None:
     path = tmp_path / "ctb_global_argos.yaml"
     path.write_text(text, encoding="utf-8")
     result = _run(path, tmp_path / "run.mcap")
-    assert result.status == "planning_failed"
+    assert result.status == "fault"
     assert result.message is not None
-    assert "start violates path constraint 'argos' by" in result.message
-    assert "rad" in result.message
-    assert result.records[0].status == "ok"  # it worked until the robot had drifted
+    assert "constraint fault: argos orientation exceeded by" in result.message
+    assert result.records[0].status == "fault"  # it worked until the robot had drifted
+    warned = _run(path, tmp_path / "warned.mcap", RunOptions(on_violation="warn"))
+    assert warned.status == "planning_failed"
+    assert warned.message is not None
+    assert "start violates path constraint 'argos' by" in warned.message
+    assert warned.records[0].status == "violated"
 
 
 def test_handrail_walk_completes(tmp_path: Path) -> None:

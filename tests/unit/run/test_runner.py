@@ -206,20 +206,27 @@ def test_ctrl_c_or_sigterm_closes_the_log_and_says_how_to_resume(
     assert sum(s.status == "ok" for s in summary.subtasks) < 8  # it did stop early
 
 
-def test_a_start_gripper_off_its_handrail_is_a_fault_with_a_log(
+def test_a_start_gripper_on_a_named_frame_off_the_grasp_is_held_there(
     robot: Robot, tmp_path: Path
 ) -> None:
+    """``start.attach`` says where the robot is and what holds it: on ``handrail_1/above``
+    (not the rail's grasp frame) the simulator holds the gripper there; it used to close on
+    nothing and stop the run with a grasp fault."""
     shutil.copytree(REPO / "operations" / "scenes", tmp_path / "scenes")
     path = tmp_path / "off.yaml"
     path.write_text(OPERATION.replace("to: handrail_1/grasp", "to: handrail_1/above"))
     result = compile_file(path)
     assert result.compiled is not None and result.report is not None
-    run = Runner(result.compiled, result.report.load, robot, log=tmp_path / "off.mcap").run()
-    assert run.status == "fault"
-    assert run.message is not None and "at the start" in run.message
-    assert [r.status for r in run.records] == ["skipped"] * 3
+    runner = Runner(result.compiled, result.report.load, robot, log=tmp_path / "off.mcap")
+    sim, fault = runner._simulator(runner.planner.initial_state(result.report.load), None)
+    assert fault is None
+    assert [(h.link, h.object, h.grasp) for h in sim.state().holds] == [
+        ("r2/left_leg/gripper/tip", "handrail_1", "above")
+    ]
+    run = runner.run()
     summary = read_log(tmp_path / "off.mcap")
-    assert summary.complete and summary.faults[0]["kind"] == "grasp"
+    assert summary.complete and not [f for f in summary.faults if f["subtask"] == "start"]
+    assert run.records[0].status == "ok"  # the run got past its start (the far bag faults)
 
 
 def test_resume_refuses_files_it_cannot_continue(
@@ -390,3 +397,35 @@ def test_the_runner_runs_on_a_backend_it_is_given(
     assert result.robot_seconds == backend.state().time  # the clock of the given backend
     assert backend.state().time == pytest.approx(before + result.records[0].executed_seconds)
     assert result.records[0].executed_seconds > 0.2
+
+
+@pytest.mark.parametrize(
+    ("to", "frames"),
+    [
+        ("plate", ""),
+        ("plate/socket", "    frames: {socket: {xyz: [0, 0, 0.05], rpy: [0, 0, 0.5]}}\n"),
+    ],
+)
+def test_a_start_attachment_to_any_frame_is_held(
+    tmp_path: Path, robot: Robot, to: str, frames: str
+) -> None:
+    """An object with no grasp frame, attached at its origin or at a named frame: the robot
+    starts on it and the simulator holds it (it used to close on nothing: a grasp fault)."""
+    text = (
+        "version: 1\nname: plate\nrobot: r2c6\n"
+        "objects:\n  plate:\n    pose: {xyz: [0, 0, 0], rpy: [3.14159, 0, 0]}\n"
+        + frames
+        + f"start:\n  pose: stow\n  attach: {{link: r2/left_leg/gripper/tip, to: {to}}}\n"
+        "subtasks:\n  - {name: stand, fixed: [r2/left_leg/gripper/tip], goal: {pose: stow}}\n"
+    )
+    path = tmp_path / "plate.yaml"
+    path.write_text(text)
+    result = compile_file(path)
+    assert result.compiled is not None and result.report is not None, result.diagnostics
+    runner = Runner(result.compiled, result.report.load, robot)
+    state = runner.planner.initial_state(result.report.load)
+    sim, fault = runner._simulator(state, None)
+    assert fault is None
+    (hold,) = sim.state().holds
+    assert (hold.link, hold.object) == ("r2/left_leg/gripper/tip", "plate")
+    assert runner.run().status == "ok"
