@@ -333,3 +333,51 @@ def test_a_read_only_folder_is_refused_before_any_work_as_a_normal_user() -> Non
     finally:
         (folder / "ro").chmod(0o755)
         shutil.rmtree(folder)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("after", [2, 5])
+def test_a_run_killed_part_way_resumes_to_the_uninterrupted_end(tmp_path: Path, after: int) -> None:
+    """``r2op run`` of the CTB operation killed (SIGKILL) once its log holds ``after``
+    checkpoints: the log reads, and resuming from it completes the operation at the state
+    the uninterrupted run ends in (within the goals' tolerances: the resumed simulator draws
+    its own noise)."""
+    import signal
+    import time
+
+    import numpy as np
+
+    from r2op.run.log_reader import iter_messages, last_checkpoint, read_log
+
+    operation = REPO / "operations" / "ctb_retrieval.yaml"
+    whole = tmp_path / "whole.mcap"
+    assert r2op("run", operation, "--log", whole).returncode == 0
+    killed = tmp_path / "killed.mcap"
+    child = subprocess.Popen(
+        r2op_command("run", str(operation), "--log", str(killed)),
+        cwd=REPO,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        while child.poll() is None:  # poll the log's progress, not the clock
+            if killed.exists() and len(list(iter_messages(killed, ["/r2op/checkpoint"]))) >= after:
+                child.send_signal(signal.SIGKILL)
+                break
+            time.sleep(0.02)
+    finally:
+        child.wait(timeout=300)
+    assert child.returncode == -signal.SIGKILL, "the run ended before it could be killed"
+    log = read_log(killed)
+    assert log.run["operation"] == "ctb-retrieval" and not log.complete
+    rest = tmp_path / "rest.mcap"
+    resumed = r2op("run", operation, "--resume", killed, "--log", rest)
+    assert resumed.returncode == 0, resumed.stderr
+    end, expected = last_checkpoint(rest), last_checkpoint(whole)
+    assert end is not None and expected is not None
+    assert end["subtask"] == expected["subtask"] == "carry-bag"
+    bag, bag_expected = (
+        np.array(end["object_poses"]["ctb"]),
+        np.array(expected["object_poses"]["ctb"]),
+    )
+    assert np.abs(bag[:3, 3] - bag_expected[:3, 3]).max() < 0.02  # the carry's goal box
