@@ -60,12 +60,13 @@ def _exit(code: ExitCode) -> NoReturn:
 
 
 @contextmanager
-def _user_errors() -> Iterator[None]:
-    """Turn r2op's runtime errors into a one-line message and the usage exit code."""
+def _user_errors(kind: type[R2opError] = R2opError) -> Iterator[None]:
+    """Turn r2op's runtime errors of ``kind`` into a one-line message and the usage exit
+    code."""
     try:
         yield
-    except R2opError as error:
-        errors.print(f"[bold red]error:[/] {error}")
+    except kind as error:
+        errors.print(f"[bold red]error:[/] {escape(str(error))}")
         _exit(ExitCode.USAGE)
 
 
@@ -250,6 +251,7 @@ def plan(
     from r2op.plan.operation import SubtaskPlan, plan_json, plan_operation
     from r2op.plan.render import plan_table
     from r2op.progress import SubtaskProgress
+    from r2op.robot.collision import CollisionWorldError
     from r2op.robot.model import Robot
 
     _writable_or_exit(out)
@@ -265,7 +267,7 @@ def plan(
             else:
                 progress.done(subtask.index + 1)
 
-        with _user_errors():  # a scene the collision world cannot build (a mesh coal refuses)
+        with _user_errors(CollisionWorldError):  # a mesh coal's loader refuses
             planned = plan_operation(
                 compiled,
                 load,
@@ -325,7 +327,9 @@ def run(
 ) -> None:
     """Plan and execute every subtask on the simulated R2, each from the measured state."""
     from r2op.progress import SubtaskProgress
+    from r2op.robot.collision import CollisionWorldError
     from r2op.robot.model import Robot
+    from r2op.run.log import LogWriteError
     from r2op.run.render import run_table
     from r2op.run.runner import NothingLeftError, ResumeError, Runner, RunOptions
 
@@ -355,7 +359,7 @@ def run(
             else:
                 progress.show(f"{subtask.name}: {phase}")
 
-        with _user_errors():  # a scene the collision world cannot build (a mesh coal refuses)
+        with _user_errors(CollisionWorldError):  # a mesh coal's loader refuses
             runner = Runner(compiled, load, robot, options, log=log, progress=report)
         terminated: list[int] = []
 
@@ -373,7 +377,7 @@ def run(
         except ResumeError as error:
             errors.print(f"[bold red]error:[/] {escape(str(error))}")
             _exit(ExitCode.USAGE)
-        except OSError as error:  # the log could not even be created
+        except LogWriteError as error:  # the log could not even be created
             errors.print(f"[bold red]error:[/] cannot write {log}: {error.strerror or error}")
             _exit(ExitCode.IO_ERROR)
         except KeyboardInterrupt as interrupt:  # before the run and its log got going

@@ -22,16 +22,28 @@ class OutputError(R2opError):
     """An output path cannot be written; the message says which and why."""
 
 
+STREAMS = frozenset({os.devnull, "/dev/stdout", "/dev/stderr"})
+"""Devices an output may name: they are written directly, never replaced."""
+
+
 def check_output(path: Path) -> None:
-    """Check that ``path`` can be created or overwritten as a regular file.
+    """Check that ``path`` can be created or overwritten as a regular file (or is one of
+    :data:`STREAMS`).
 
     Raises:
         OutputError: its folder does not exist or is not writable, or the path is a folder,
-            a device other than the null device, a FIFO, or a file that may not be written.
+            another device, a FIFO, or a file that may not be written.
     """
-    if str(path) == os.devnull:
+    if str(path) in STREAMS:
         return
-    folder = path.parent if str(path.parent) else Path(".")
+    try:
+        _check(path)
+    except OSError as error:  # a folder it cannot enter, a name too long, ...
+        raise OutputError(f"cannot write {path}: {error.strerror or error}") from None
+
+
+def _check(path: Path) -> None:
+    folder = path.parent
     if path.is_symlink() and not path.exists():
         raise OutputError(f"cannot write {path}: it is a broken symbolic link")
     if path.exists():
@@ -55,26 +67,41 @@ def check_output(path: Path) -> None:
 
 def write_atomically(path: Path, text: str) -> None:
     """Write ``text`` (UTF-8) to ``path`` through a temporary file beside it, renamed into
-    place once complete (the null device is written directly).
+    place once complete. A symbolic link is followed (its target is replaced, the link
+    kept); an existing file keeps its permissions, a new one gets the umask's. The
+    :data:`STREAMS` are written directly.
 
     Raises:
         OSError: the temporary file could not be written or renamed; it is removed.
     """
-    if str(path) == os.devnull:
-        path.write_text(text, encoding="utf-8")
+    if str(path) in STREAMS:
+        with open(path, "w", encoding="utf-8") as stream:
+            stream.write(text)
         return
-    folder = path.parent if str(path.parent) else Path(".")
-    descriptor, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+    target = path.resolve() if path.is_symlink() else path
+    descriptor, temporary = tempfile.mkstemp(
+        prefix=f".{target.name}.", suffix=".tmp", dir=target.parent
+    )
     try:
         with os.fdopen(descriptor, "w", encoding="utf-8") as file:
             file.write(text)
             file.flush()
             os.fsync(file.fileno())
-        os.chmod(temporary, 0o644)
-        os.replace(temporary, path)
+        os.chmod(temporary, _mode_for(target))
+        os.replace(temporary, target)
     except BaseException:
         Path(temporary).unlink(missing_ok=True)
         raise
+
+
+def _mode_for(target: Path) -> int:
+    """The permissions ``target`` has, or a new file's under the current umask."""
+    try:
+        return stat.S_IMODE(target.stat().st_mode)
+    except FileNotFoundError:
+        umask = os.umask(0)
+        os.umask(umask)
+        return 0o666 & ~umask
 
 
 def write_or_keep(path: Path, text: str) -> None:

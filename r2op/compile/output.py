@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from collections.abc import Mapping
 from typing import Any
 
 import yaml
@@ -19,6 +20,7 @@ from rich.table import Table
 from rich.text import Text
 
 from r2op.compile.compiler import CompiledOperation, CompiledSubtask, StackEntry
+from r2op.spec.models import SceneObject
 
 # Block style for mappings, flow style for lists of scalars; libyaml's emitter writes the
 # same text ~10× faster than PyYAML's (it was 9 s of an 11 s compile of 4,800 subtasks).
@@ -71,22 +73,31 @@ def subtask_fingerprints(compiled: CompiledOperation) -> dict[str, str]:
     return {subtask["name"]: _sha256(subtask) for subtask in data["subtasks"]}
 
 
-def fingerprint(compiled: CompiledOperation) -> str:
-    """SHA-256 of the compiled operation: its name, robot and :func:`subtask_fingerprints`
-    in order (not the file's path)."""
+def fingerprint(compiled: CompiledOperation, objects: Mapping[str, SceneObject]) -> str:
+    """SHA-256 of what a run of the compiled operation depends on: its name, the robot's
+    description (``robot.yaml``), the start, the scene's ``objects`` (shapes, frames,
+    waypoints, poses) and :func:`subtask_fingerprints` in order; not the file's path."""
     return _sha256(
-        [compiled.name, compiled.robot.name, list(subtask_fingerprints(compiled).items())]
+        [
+            compiled.name,
+            compiled.robot.description.model_dump(mode="json"),
+            compiled.operation.start.model_dump(mode="json"),
+            {name: obj.model_dump(mode="json") for name, obj in sorted(objects.items())},
+            list(subtask_fingerprints(compiled).items()),
+        ]
     )
 
 
 def changed_subtasks(before: dict[str, str], after: dict[str, str]) -> list[str]:
     """What differs between two :func:`subtask_fingerprints`, in words: subtasks changed,
-    added, removed or moved."""
+    added, removed or moved; when they are the same, what else :func:`fingerprint` covers."""
     out = [f"{name} changed" for name in after if name in before and before[name] != after[name]]
     out += [f"{name} added" for name in after if name not in before]
     out += [f"{name} removed" for name in before if name not in after]
     if not out and list(before) != list(after):
         out.append("subtasks reordered")
+    if not out:
+        out.append("the scene's objects, the start or the robot's description changed")
     return out
 
 

@@ -109,6 +109,11 @@ def _wall_clock_start() -> dt.datetime:
     return dt.datetime.now(dt.UTC)
 
 
+class LogWriteError(OSError):
+    """The run log's file could not be opened or written (a full disk, a file size limit):
+    what reached the file before still reads."""
+
+
 class _DirectFile:
     """An unbuffered binary file: every ``write`` reaches the operating system at once.
 
@@ -117,13 +122,20 @@ class _DirectFile:
     """
 
     def __init__(self, path: Path) -> None:
-        self._fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+        self._path = path
+        try:
+            self._fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+        except OSError as error:
+            raise LogWriteError(error.errno, error.strerror, str(path)) from error
         self._position = 0
 
     def write(self, data: bytes) -> int:
         view = memoryview(data)
         while view:
-            written = os.write(self._fd, view)
+            try:
+                written = os.write(self._fd, view)
+            except OSError as error:
+                raise LogWriteError(error.errno, error.strerror, str(self._path)) from error
             view = view[written:]
         self._position += len(data)
         return len(data)

@@ -230,6 +230,25 @@ def iter_messages(path: str | Path, topics: Iterable[str] | None = None) -> Iter
     yield from sorted(_scan(path, wanted).messages, key=lambda m: m.time)
 
 
+def damage(path: str | Path) -> str | None:
+    """Why a *closed* log (it has its summary) does not read through, or ``None``. A killed
+    writer's file has no summary: its torn end is not damage."""
+    with Path(path).open("rb") as stream:
+        reader = make_reader(stream, validate_crcs=True)
+        try:
+            summary = reader.get_summary()
+        except Exception:
+            return None
+        if summary is None:
+            return None
+        try:
+            for _ in reader.iter_messages():
+                pass
+        except Exception as error:
+            return f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
+    return None
+
+
 def _indexed(path: Path, wanted: set[str] | None) -> list[LogMessage] | None:
     """The messages of a closed, undamaged file through its index, else ``None``."""
     with path.open("rb") as stream:

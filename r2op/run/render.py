@@ -42,7 +42,7 @@ def run_table(result: RunResult) -> Table:
         table.add_column(
             column, justify="left" if column in ("subtask", "status", "message") else "right"
         )
-    colours = {"ok": "green", "skipped": "dim"}
+    colours = {"ok": "green", "violated": "yellow", "skipped": "dim"}
     for r in result.records:
         colour = colours.get(r.status, "red")
         table.add_row(

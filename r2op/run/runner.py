@@ -34,8 +34,8 @@ from r2op.robot.collision import Box, Capsule, Cylinder, Sphere, robot_shape
 from r2op.robot.collision import Shape as CollisionShapeType
 from r2op.robot.model import Robot
 from r2op.run.backend import Backend, ExecutionResult, Fault
-from r2op.run.log import RunLogWriter
-from r2op.run.log_reader import last_checkpoint, read_log
+from r2op.run.log import LogWriteError, RunLogWriter
+from r2op.run.log_reader import damage, last_checkpoint, read_log
 from r2op.run.messages import ConstraintError, FrameTree, SceneEntity, Shape, state_objects
 from r2op.run.simulator import SimObject, SimulatedR2, SimulationOptions, roll_pitches
 from r2op.scene.world import Held, WorldState, collision_shape, pose_matrix
@@ -60,7 +60,8 @@ class RunOptions:
         simulation: options of the simulated R2 (drift, contact, faults).
         log_rate: rate [Hz] at which measured states are logged and checked.
         planner: planner options (time limit and seed come from the operation).
-        force: resume from a log of a changed operation (its subtasks' fingerprints differ).
+        force: resume from a log of a changed operation (its fingerprints differ), or from
+            the last readable checkpoint of a damaged one.
         on_violation: what a path constraint exceeded on the measured samples (by more than
             ``violation_allowance``) does: ``stop-held`` (default) stops the run with a
             ``constraint`` fault when it is a fixed link or a constraint on the frame the
@@ -185,8 +186,8 @@ class RunResult:
 
     @property
     def last_completed(self) -> SubtaskRecord | None:
-        """The last subtask that completed."""
-        done = [r for r in self.records if r.status == "ok"]
+        """The last subtask that completed (``ok`` or ``violated``: its checkpoint is logged)."""
+        done = [r for r in self.records if r.status in ("ok", "violated")]
         return done[-1] if done else None
 
 
@@ -202,12 +203,14 @@ def sim_objects(state: WorldState, start_grasp: str | None = None) -> list[SimOb
     robot starts holding it there, so it is a grasp frame too (the object's origin is called
     ``origin``), and an object without waypoint sets is then fixed, a handrail.
     """
-    start_object, start_frame = (None, None) if start_grasp is None else state.split(start_grasp)
+    start_object, start_frame = None, None
+    if start_grasp is not None and start_grasp.partition("/")[0] in state.objects:
+        start_object, start_frame = state.split(start_grasp)  # (world, a link: nothing added)
     objects = []
     for name, obj in state.objects.items():
         pose = np.array(state.poses[name]) if name in state.poses else np.eye(4)
         extra = {}
-        if name == start_object and start_grasp is not None:
+        if name == start_object and start_grasp is not None:  # not None with start_object
             extra[start_frame or "origin"] = state.frame_in_object(start_grasp)
         if ("grasp" in obj.frames or name == start_object) and not obj.waypoints:
             grasps = {**extra}
@@ -373,10 +376,17 @@ class Runner:
         try:
             checkpoint = last_checkpoint(resume)
             run = read_log(resume).run
+            damaged = damage(resume)
         except Exception as error:
             raise ResumeError(f"{resume} is not a readable run log: {error}") from error
         if checkpoint is None:
             raise ResumeError(f"{resume} has no completed subtask to resume from")
+        if damaged is not None and not self.options.force:
+            raise ResumeError(
+                f"{resume} is damaged ({damaged}): its last readable checkpoint is after "
+                f"{checkpoint['subtask']!r}, so resuming would repeat the subtasks after it "
+                "that may have run. Give --force to resume from there anyway"
+            )
         operation = run.get("operation")
         if operation != self.compiled.name:
             raise ResumeError(
@@ -385,16 +395,14 @@ class Runner:
         recorded = run.get("compiled_sha256")
         if (
             recorded is not None
-            and recorded != fingerprint(self.compiled)
+            and recorded != fingerprint(self.compiled, self.load.objects())
             and not self.options.force
         ):
             try:
                 before = json.loads(run.get("subtask_sha256", "{}"))
             except ValueError:
                 before = {}
-            changes = changed_subtasks(before, subtask_fingerprints(self.compiled)) or [
-                "the compiled operation differs"
-            ]
+            changes = changed_subtasks(before, subtask_fingerprints(self.compiled))
             raise ResumeError(
                 f"{resume} was run with another version of {self.compiled.name}: "
                 f"{'; '.join(changes)}. Run it from the start, or give --force to resume "
@@ -456,7 +464,7 @@ class Runner:
                 seed=self._seed(),
                 robot=self.robot.name,
                 metadata={
-                    "compiled_sha256": fingerprint(self.compiled),
+                    "compiled_sha256": fingerprint(self.compiled, self.load.objects()),
                     "subtask_sha256": json.dumps(subtask_fingerprints(self.compiled)),
                 },
             )
@@ -485,9 +493,8 @@ class Runner:
                     message = f"subtask {subtask.name}: {record.message}"
         except KeyboardInterrupt as stop:  # Ctrl-C, or a termination the caller turned into one
             status, message = "interrupted", str(stop) or "interrupted by the operator (Ctrl-C)"
-        except OSError as error:  # the log could not be written (a full disk): stop, keep it
-            where = f" ({error.filename})" if error.filename else ""
-            status, message = "io_error", f"I/O error{where}: {error.strerror or error}"
+        except LogWriteError as error:  # a full disk, a size limit: stop, keep what is written
+            status, message = "io_error", f"I/O error writing the log: {error.strerror or error}"
         except Exception as error:  # a bug of r2op: stop the robot, keep the log
             status, message = "error", f"internal error: {type(error).__name__}: {error}"
         finally:
@@ -502,7 +509,7 @@ class Runner:
                 )
                 try:
                     writer.close(reason, status=log_status)
-                except OSError as error:  # what was written before still reads
+                except LogWriteError as error:  # what was written before still reads
                     status = "io_error"
                     message = f"{reason}; the log could not be closed: {error.strerror or error}"
         return RunResult(

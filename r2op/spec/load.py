@@ -15,7 +15,7 @@ from pathlib import Path
 
 from r2op.check.diagnostics import Diagnostic, Severity, Span, has_errors
 from r2op.spec import codes
-from r2op.spec.mesh_files import MeshFileError, open_edges, triangles
+from r2op.spec.mesh_files import problem as mesh_problem
 from r2op.spec.models import MeshShape, Operation, Scene, SceneObject
 from r2op.spec.paths import Refusal, referenced
 from r2op.spec.source import (
@@ -229,24 +229,16 @@ def _mesh_refusals(
 
 def _mesh_problem(name: str, path: Path, volume: bool) -> Refusal | None:
     try:
-        faces = triangles(path)
-    except (MeshFileError, OSError) as error:
-        reason = error.strerror if isinstance(error, OSError) else str(error)
-        return Refusal(codes.BAD_MESH, f"mesh file `{name}` cannot be read: {reason}")
-    if faces is None:  # a format coal's loader reads that is not checked here
+        found = mesh_problem(path, volume=volume)
+    except OSError as error:
+        found = f"cannot be read: {error.strerror or error}"
+    if found is None:
         return None
-    if not faces:
-        return Refusal(codes.BAD_MESH, f"mesh file `{name}` holds no triangles")
-    open_count = open_edges(faces) if volume else 0
-    if open_count:
-        return Refusal(
-            codes.BAD_MESH,
-            f"mesh volume `{name}` is not closed: {open_count} edges are not shared by two "
-            "triangles",
-            "a position volume must enclose space: close the mesh (or use a box, sphere or "
-            "cylinder)",
-        )
-    return None
+    what = "mesh volume" if volume else "mesh file"
+    hint = None
+    if "not closed" in found:
+        hint = "a position volume must enclose space: close the mesh, or use a box or sphere"
+    return Refusal(codes.BAD_MESH, f"{what} `{name}` {found}", hint)
 
 
 def _mesh_files(node: LocatedNode, parent: object = None) -> list[tuple[LocatedScalar, bool]]:

@@ -16,12 +16,63 @@ from pathlib import Path
 Vertex = tuple[float, float, float]
 Triangle = tuple[Vertex, Vertex, Vertex]
 
-MAX_TRIANGLES = 2_000_000
-"""Larger meshes are not parsed for the closedness check (it would take seconds)."""
+MAX_VOLUME_BYTES = 20_000_000
+"""Mesh volumes larger than this are not parsed for the closedness check (a binary STL of
+~400,000 triangles; parsing takes ~0.4 s per 200,000 triangles in plain Python)."""
 
 
 class MeshFileError(ValueError):
     """The file is not a mesh of the format its name says; the message says why."""
+
+
+def problem(path: Path, *, volume: bool) -> str | None:
+    """What is wrong with mesh file ``path`` (``None``: nothing found). A shape's file is
+    sniffed (format, at least one triangle); a position volume's is parsed and must be closed,
+    up to :data:`MAX_VOLUME_BYTES`. Formats other than STL and OBJ are not checked.
+
+    Raises:
+        OSError: it cannot be read.
+    """
+    suffix = path.suffix.lower()
+    if suffix not in (".stl", ".obj"):
+        return None
+    try:
+        if volume and path.stat().st_size <= MAX_VOLUME_BYTES:
+            faces = triangles(path)
+            if not faces:
+                return "holds no triangles"
+            open_count = open_edges(faces)
+            if open_count:
+                return f"is not closed: {open_count} edges are not shared by two triangles"
+            return None
+        return _sniff(path, suffix)
+    except MeshFileError as error:
+        return f"cannot be read: {error}"
+
+
+def _sniff(path: Path, suffix: str) -> str | None:
+    """A cheap look: the STL's header and size, or the first vertex and face of an OBJ."""
+    with path.open("rb") as stream:
+        head = stream.read(84)
+        size = path.stat().st_size
+        if suffix == ".stl":
+            if len(head) == 84 and size == 84 + 50 * struct.unpack_from("<I", head, 80)[0]:
+                return None if size > 84 else "holds no triangles"
+            if not head.lstrip().startswith(b"solid"):
+                raise MeshFileError(
+                    "neither a binary STL (size ≠ 84 + 50 × its triangle count) nor ASCII STL"
+                )
+            wanted: tuple[bytes, ...] = (b"vertex",)
+        else:
+            wanted = (b"v ", b"f ")
+        found: set[bytes] = set()
+        stream.seek(0)
+        for line in stream:
+            word = line.lstrip()
+            found.update(w for w in wanted if word.startswith(w))
+            if len(found) == len(wanted):
+                return None
+    return "holds no triangles"
 
 
 def triangles(path: Path) -> list[Triangle] | None:
@@ -52,8 +103,6 @@ def _stl(data: bytes) -> list[Triangle]:
     if len(data) >= 84:
         (count,) = struct.unpack_from("<I", data, 80)
         if len(data) == 84 + 50 * count:  # binary (its header may also start with "solid")
-            if count > MAX_TRIANGLES:
-                return []
             out = []
             for k in range(count):
                 v = struct.unpack_from("<12f", data, 84 + 50 * k)
@@ -92,6 +141,8 @@ def _obj(text: str) -> list[Triangle]:
                 faces += [
                     (corners[0], corners[k], corners[k + 1]) for k in range(1, len(corners) - 1)
                 ]
+        except MeshFileError:
+            raise
         except (IndexError, ValueError):
             raise MeshFileError(f"OBJ with a bad line: {line.strip()!r}") from None
     if not vertices:
@@ -102,4 +153,7 @@ def _obj(text: str) -> list[Triangle]:
 def _index(word: str, count: int) -> int:
     """An OBJ face corner (``7``, ``7/1``, ``7//3``, ``-1``) as a 0-based vertex index."""
     value = int(word.split("/")[0])
-    return value - 1 if value > 0 else count + value
+    index = value - 1 if value > 0 else count + value
+    if not 0 <= index < count:
+        raise MeshFileError(f"OBJ face corner {word} names no vertex (there are {count})")
+    return index

@@ -154,7 +154,8 @@ def test_a_full_disk_stops_the_run_with_a_readable_log_and_a_resume_command(
         preexec_fn=limit_file_size,
     )
     assert done.returncode == 74, done.stderr
-    assert "I/O error: File too large" in done.stderr and "Traceback" not in done.stderr
+    assert "I/O error writing the log: File too large" in done.stderr
+    assert "Traceback" not in done.stderr
     assert f"--resume {log} --log NEW.mcap" in done.stderr
     assert read_log(log).run.get("operation") == "ctb-retrieval"
     assert last_checkpoint(log) is not None
@@ -202,6 +203,16 @@ def test_resume_refuses_a_changed_operation_and_says_when_nothing_is_left(
     assert "--force" in done.stderr and "Traceback" not in done.stderr
     forced = r2op("run", operation, "--resume", first, "--log", tmp_path / "edited.mcap", "--force")
     assert forced.returncode == 0, forced.stderr
+    operation.write_text(text)
+    scene = tmp_path / "scenes" / "argos_mockup.yaml"
+    scene.write_text(
+        scene.read_text().replace(
+            "pose: {xyz: [0.0, 0.25, 0.10]}", "pose: {xyz: [0.0, 0.26, 0.10]}", 1
+        )
+    )
+    moved = r2op("run", operation, "--resume", first, "--log", tmp_path / "moved.mcap")
+    assert moved.returncode == 2, moved.stderr
+    assert "the scene's objects, the start or the robot's description changed" in moved.stderr
 
 
 def test_seeded_runs_write_byte_identical_logs_with_source_date_epoch(tmp_path: Path) -> None:
@@ -381,3 +392,14 @@ def test_a_run_killed_part_way_resumes_to_the_uninterrupted_end(tmp_path: Path, 
         np.array(expected["object_poses"]["ctb"]),
     )
     assert np.abs(bag[:3, 3] - bag_expected[:3, 3]).max() < 0.02  # the carry's goal box
+
+
+@pytest.mark.parametrize("to", ["world", "r2/right_palm"])
+def test_a_start_attachment_to_no_object_is_a_start_fault_not_a_bug(
+    tmp_path: Path, to: str
+) -> None:
+    operation = _first_reach(tmp_path)
+    operation.write_text(operation.read_text().replace("to: handrail_3/grasp", f"to: {to}"))
+    done = r2op("run", operation, "--log", tmp_path / "a.mcap")
+    assert done.returncode == 4, done.stderr
+    assert "at the start: grasp fault" in done.stderr and "bug of r2op" not in done.stderr

@@ -95,3 +95,23 @@ def _broken_link(path: Path) -> Path:
 def _file(path: Path) -> Path:
     path.write_text("x")
     return path
+
+
+def test_an_atomic_write_keeps_permissions_and_follows_a_link(tmp_path: Path) -> None:
+    private = tmp_path / "private.json"
+    private.write_text("old")
+    private.chmod(0o600)
+    write_atomically(private, "new")
+    assert private.read_text() == "new" and (private.stat().st_mode & 0o777) == 0o600
+    link = tmp_path / "latest.json"
+    link.symlink_to(private)
+    write_atomically(link, "newer")
+    assert link.is_symlink() and private.read_text() == "newer"
+
+
+def test_the_standard_streams_are_outputs_and_odd_names_are_refused_not_raised(
+    tmp_path: Path,
+) -> None:
+    check_output(Path("/dev/stdout"))
+    with pytest.raises(OutputError, match="cannot write"):
+        check_output(tmp_path / ("x" * 300) / "p.json")  # a name too long: ENAMETOOLONG

@@ -59,3 +59,21 @@ def test_frames_in_different_trees_have_no_path() -> None:
     graph.add_frame("c")
     with pytest.raises(ValueError, match="not connected"):
         graph.path("b", "c")
+
+
+def test_cached_queries_follow_changes_of_the_graph() -> None:
+    from r2op.robot.graph import Edge, KinematicGraph
+
+    graph = KinematicGraph()
+    graph.add_edge(Edge("a", "b", "j1", True))
+    assert graph.distances("a") == {"a": 0, "b": 1}
+    assert graph.subtree("a") == ["a", "b"] and graph.moving_joints_between("a", "b") == ["j1"]
+    graph.add_edge(Edge("b", "c", "j2", True))  # every cached answer is stale now
+    assert graph.distances("a") == {"a": 0, "b": 1, "c": 2}
+    assert graph.subtree("a") == ["a", "b", "c"] and "c" in graph.subtree_set("a")
+    assert graph.moving_joints_between("a", "c") == ["j1", "j2"]
+    assert graph.adjacency()["b"] == ["a", "c"]
+    copy = graph.copy()
+    copy.add_frame("d")
+    assert "d" not in graph.adjacency() and "d" in copy.adjacency()
+    assert graph.cached(("k",), lambda: 1) == 1 and graph.cached(("k",), lambda: 2) == 1

@@ -48,3 +48,22 @@ def test_a_corrupted_chunk_is_dropped_not_decoded(tmp_path: Path) -> None:
     assert not any("mARKER" in t for t in texts)  # the damaged text is never decoded
     assert any(t.startswith("s0 ") for t in texts)  # the chunks before it are kept
     assert log.problem is not None and "crc" in log.problem.lower()
+
+
+def test_resume_refuses_a_damaged_closed_log_unless_forced(tmp_path: Path) -> None:
+    """A closed log with a damaged chunk in the middle would resume from an earlier
+    checkpoint and repeat subtasks: resume says so (``--force`` resumes anyway); a killed
+    writer's torn end is not damage."""
+    from r2op.run.log_reader import damage
+
+    path = tmp_path / "damaged.mcap"
+    _log(path, 3)
+    assert damage(path) is None
+    data = bytearray(path.read_bytes())
+    data[data.index(MARK + b" 1")] ^= 0x20
+    path.write_bytes(bytes(data))
+    assert damage(path) is not None
+    torn = tmp_path / "torn.mcap"
+    _log(torn, 3)
+    torn.write_bytes(torn.read_bytes()[:-300])  # no footer: a killed writer
+    assert damage(torn) is None

@@ -166,7 +166,8 @@ def _binary_stl(faces: list[tuple[tuple[float, ...], ...]]) -> bytes:
     [
         ("bad.stl", b"this is not a mesh", "neither a binary STL"),
         ("empty.stl", b"solid e\nendsolid e\n", "holds no triangles"),
-        ("bad.obj", b"v 0 0 0\nf 1 2 3\n", "OBJ with a bad line"),
+        ("bad.obj", b"v 0 0 0\nf 1 2 3\n", "names no vertex"),
+        ("worse.obj", b"v 0 0 0\nf 1 x 3\n", "OBJ with a bad line"),
         ("open.stl", TETRAHEDRON_STL.rsplit("facet normal 1 1 1", 1)[0].encode(), "not closed"),
         ("open.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "not closed: 3 edges"),
     ],
@@ -200,3 +201,22 @@ def test_closed_meshes_pass_in_ascii_binary_and_obj(tmp_path: Path) -> None:
 def _write(path: Path, data: bytes) -> Path:
     path.write_bytes(data)
     return path
+
+
+def test_shape_meshes_are_sniffed_and_bad_obj_corners_refused(tmp_path: Path) -> None:
+    """A shape's mesh is only sniffed (an open one is fine: it is not a volume); an OBJ face
+    corner that names no vertex is refused rather than wrapping around."""
+    from r2op.spec.mesh_files import problem
+
+    open_stl = tmp_path / "open.stl"
+    open_stl.write_text(TETRAHEDRON_STL.rsplit("facet normal 1 1 1", 1)[0] + "endsolid\n")
+    assert problem(open_stl, volume=False) is None
+    assert "not closed" in (problem(open_stl, volume=True) or "")
+    binary_empty = tmp_path / "empty.stl"
+    binary_empty.write_bytes(b"\0" * 84)
+    assert problem(binary_empty, volume=False) == "holds no triangles"
+    wrapped = tmp_path / "wrap.obj"
+    wrapped.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n")
+    assert "names no vertex" in (problem(wrapped, volume=True) or "")
+    (tmp_path / "m.dae").write_text("not collada")
+    assert problem(tmp_path / "m.dae", volume=True) is None  # left to coal's loader
