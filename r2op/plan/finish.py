@@ -1,11 +1,13 @@
-"""Finishing a searched path: shortcut, densify, time, check every sample, refine.
+"""Finishing a searched path: shortcut, densify, time, check the samples, refine.
 
 Section IV-C of the r2op paper: the trajectory generator does not know the constraints, so the
 search's coarse path is refined *before* timing until consecutive waypoints are within the
-resolution, every waypoint projected onto the path stack (:mod:`r2op.plan.interpolate`); then
-toppra (Pham & Pham 2018) times it under the limits (:mod:`r2op.plan.timing`), every sample at
-the controller rate is checked against the path stack and for collisions, and the segments
-next to failing samples are refined and timed again (a bounded number of rounds).
+resolution, every waypoint projected onto the path stack and checked for collisions
+(:mod:`r2op.plan.interpolate`); then toppra (Pham & Pham 2018) times it under the limits
+(:mod:`r2op.plan.timing`). Every sample at the controller rate is checked against the path
+stack; for collisions, every sample is within ``sample_spacing`` of a checked configuration
+(a waypoint beside it, or a sample checked here). The segments next to failing samples are
+refined and timed again (a bounded number of rounds).
 """
 
 from __future__ import annotations
