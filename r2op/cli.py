@@ -51,6 +51,27 @@ robot_app = typer.Typer(
 )
 app.add_typer(robot_app, name="robot")
 
+
+def _print_version(value: bool) -> None:
+    if value:
+        import r2op
+
+        console.print(f"r2op {r2op.__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_print_version, is_eager=True, help="Print the version."
+        ),
+    ] = False,
+) -> None:
+    """Specify, validate, compile, plan and run constrained operations for Robonaut 2."""
+
+
 console = Console(highlight=False)
 errors = Console(stderr=True, highlight=False, soft_wrap=True)
 

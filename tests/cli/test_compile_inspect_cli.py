@@ -56,3 +56,10 @@ def test_inspect_summarises_a_run_and_refuses_what_is_not_a_log(tmp_path: Path) 
         refused = r2op("inspect", not_a_log)
         assert refused.returncode == 2, refused.stdout
         assert "is not an r2op run log" in refused.stderr
+
+
+def test_version() -> None:
+    import r2op as package
+
+    done = r2op("--version")
+    assert done.returncode == 0 and done.stdout == f"r2op {package.__version__}\n"
