@@ -12,7 +12,16 @@ import math
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    GetJsonSchemaHandler,
+    field_validator,
+    model_validator,
+)
+from pydantic.json_schema import JsonSchemaValue
+from pydantic_core import CoreSchema
 
 Vector3 = tuple[float, float, float]
 PositiveLength = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
@@ -116,6 +125,31 @@ class DisabledPair(_Model):
         if isinstance(value, list | tuple) and len(value) == 3:
             return {"a": value[0], "b": value[1], "reason": value[2]}
         return value
+
+    @classmethod
+    def __get_pydantic_json_schema__(
+        cls, core_schema: CoreSchema, handler: GetJsonSchemaHandler
+    ) -> JsonSchemaValue:
+        """Either form ``robot.yaml`` uses: ``{a, b, reason}`` or ``[a, b, reason]`` (what
+        ``gen-acm`` writes). ``prefixItems`` types each place for 2020-12 validators; the
+        length and ``items`` alone still hold for draft-07 ones (VS Code's YAML extension)."""
+        mapping = handler.resolve_ref_schema(handler(core_schema))
+        reason = mapping["properties"]["reason"]
+        listed = {
+            "type": "array",
+            "minItems": 3,
+            "maxItems": 3,
+            "items": {"type": "string"},
+            "prefixItems": [{"type": "string"}, {"type": "string"}, reason],
+        }
+        return {
+            "title": mapping.get("title", cls.__name__),
+            "description": mapping.get("description", ""),
+            "anyOf": [
+                {k: v for k, v in mapping.items() if k not in ("title", "description")},
+                listed,
+            ],
+        }
 
 
 class RobotDescription(_Model):

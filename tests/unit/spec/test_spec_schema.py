@@ -87,3 +87,20 @@ def test_descriptions_give_units_for_hover_help() -> None:
     assert "metres" in defs["Pose"]["properties"]["xyz"]["description"]
     assert "radians" in defs["OrientationTolerance"]["properties"]["tolerance"]["description"]
     assert defs["Constraint"]["description"].startswith("A constraint c(i, j)")
+
+
+@pytest.mark.parametrize("robot", ["r2c6", "planar3"])
+def test_the_robot_schema_accepts_the_project_s_robots_in_both_drafts(
+    jsonschema: Any, robot: str
+) -> None:
+    """``disabled_collisions`` entries are ``[a, b, reason]`` lists (what gen-acm writes): the
+    schema describes them for draft 2020-12 and for draft-07 validators (VS Code's YAML
+    extension), and a 2020-12 validator still refuses an unknown reason."""
+    import yaml
+
+    schema = schemas()["robot.schema.json"]
+    data = yaml.safe_load((SCHEMA_DIR.parent / "robots" / robot / "robot.yaml").read_text())
+    for validator in (jsonschema.Draft202012Validator, jsonschema.Draft7Validator):
+        assert list(validator(schema).iter_errors(data)) == [], validator.__name__
+    data["disabled_collisions"][0] = [*data["disabled_collisions"][0][:2], "sometimes"]
+    assert list(jsonschema.Draft202012Validator(schema).iter_errors(data))
