@@ -107,13 +107,9 @@ def _writable_or_exit(path: Path | None) -> None:
     """Exit with a usage error, before any work, when output ``path`` cannot be written."""
     from r2op.outputs import OutputError, check_output
 
-    if path is None:
-        return
-    try:
-        check_output(path)
-    except OutputError as error:
-        errors.print(f"[bold red]error:[/] {escape(str(error))}")
-        _exit(ExitCode.USAGE)
+    if path is not None:
+        with _user_errors(OutputError):
+            check_output(path)
 
 
 def _write_or_exit(path: Path, text: str) -> None:

@@ -283,17 +283,13 @@ def _near_waypoints(timed: TimedPath, xs: FloatArray, spacing: FloatArray) -> Bo
     return near
 
 
-def _spaced(
-    xs: FloatArray, spacing: FloatArray, covered: BoolArray | None = None
-) -> npt.NDArray[np.intp]:
+def _spaced(xs: FloatArray, spacing: FloatArray, covered: BoolArray) -> npt.NDArray[np.intp]:
     """Indices of samples such that every sample of ``xs`` not already ``covered`` is
     within ``spacing`` (per coordinate) of one of them: the first uncovered sample of each
     ``spacing`` of travel (the travel along the samples bounds the distance between them)."""
     steps = np.max(np.abs(np.diff(xs, axis=0)) / spacing, axis=1)
     travelled = np.floor(np.concatenate([[0.0], np.cumsum(steps)]))
-    candidates = np.arange(len(xs)) if covered is None else np.flatnonzero(~covered)
-    if not len(candidates):
-        return candidates
+    candidates = np.flatnonzero(~covered)
     buckets = travelled[candidates]
     first: npt.NDArray[np.intp] = candidates[np.diff(buckets, prepend=-1.0) != 0.0]
     return first

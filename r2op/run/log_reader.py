@@ -223,7 +223,7 @@ def iter_messages(path: str | Path, topics: Iterable[str] | None = None) -> Iter
     """
     path = Path(path)
     wanted = None if topics is None else set(topics)
-    indexed = _indexed(path, wanted)
+    indexed, _ = _indexed(path, wanted)
     if indexed is not None:
         yield from indexed
         return
@@ -233,34 +233,23 @@ def iter_messages(path: str | Path, topics: Iterable[str] | None = None) -> Iter
 def damage(path: str | Path) -> str | None:
     """Why a *closed* log (it has its summary) does not read through, or ``None``. A killed
     writer's file has no summary: its torn end is not damage."""
-    with Path(path).open("rb") as stream:
-        reader = make_reader(stream, validate_crcs=True)
-        try:
-            summary = reader.get_summary()
-        except Exception:
-            return None
-        if summary is None:
-            return None
-        try:
-            for _ in reader.iter_messages():
-                pass
-        except Exception as error:
-            return f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
-    return None
+    return _indexed(Path(path), None)[1]
 
 
-def _indexed(path: Path, wanted: set[str] | None) -> list[LogMessage] | None:
-    """The messages of a closed, undamaged file through its index, else ``None``."""
+def _indexed(path: Path, wanted: set[str] | None) -> tuple[list[LogMessage] | None, str | None]:
+    """The messages of a closed file through its index, every chunk's CRC checked:
+    ``(messages, None)``; ``(None, why)`` when a chunk does not check out; ``(None, None)``
+    for a file without a summary (a killed writer's) or without chunks."""
     with path.open("rb") as stream:
         reader = make_reader(stream, validate_crcs=True)
         try:
             summary = reader.get_summary()
         except Exception:  # no footer: a killed writer's file
-            return None
+            return None, None
         if summary is None or not summary.chunk_indexes:
-            return None
+            return None, None
         try:
-            return [
+            messages = [
                 LogMessage(
                     channel.topic,
                     "" if schema is None else schema.name,
@@ -269,8 +258,9 @@ def _indexed(path: Path, wanted: set[str] | None) -> list[LogMessage] | None:
                 )
                 for schema, channel, record in reader.iter_messages(topics=wanted)
             ]
-        except Exception:  # a chunk whose CRC (or compression) does not check out
-            return None
+        except Exception as error:  # a chunk whose CRC (or compression) does not check out
+            return None, f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
+        return messages, None
 
 
 def read_log(path: str | Path) -> RunLog:

@@ -203,22 +203,19 @@ def sim_objects(state: WorldState, start_grasp: str | None = None) -> list[SimOb
     robot starts holding it there, so it is a grasp frame too (the object's origin is called
     ``origin``), and an object without waypoint sets is then fixed, a handrail.
     """
-    start_object, start_frame = None, None
-    if start_grasp is not None and start_grasp.partition("/")[0] in state.objects:
-        start_object, start_frame = state.split(start_grasp)  # (world, a link: nothing added)
+    start: tuple[str, str, FloatArray] | None = None  # (object, grasp name, frame in it)
+    if start_grasp is not None and start_grasp.partition("/")[0] in state.objects:  # not world
+        start_object, start_frame = state.split(start_grasp)
+        start = (start_object, start_frame or "origin", state.frame_in_object(start_grasp))
     objects = []
     for name, obj in state.objects.items():
         pose = np.array(state.poses[name]) if name in state.poses else np.eye(4)
-        extra = {}
-        if name == start_object and start_grasp is not None:  # not None with start_object
-            extra[start_frame or "origin"] = state.frame_in_object(start_grasp)
-        if ("grasp" in obj.frames or name == start_object) and not obj.waypoints:
-            grasps = {**extra}
+        grasps = {start[1]: start[2]} if start is not None and start[0] == name else {}
+        if ("grasp" in obj.frames or grasps) and not obj.waypoints:
             if "grasp" in obj.frames:
                 grasps["grasp"] = pose_matrix(obj.frames["grasp"])
             objects.append(SimObject(name, pose, grasps, True))
             continue
-        grasps = dict(extra)
         for set_name, waypoints in obj.waypoints.items():
             for waypoint in waypoints.sequence:
                 if waypoint.contact:
@@ -315,6 +312,8 @@ class Runner:
         self._level = self.planner.kin.pose(self.options.simulation.gimbal_frame)[:3, :3]
         attach = compiled.operation.start.attach
         self._start_grasp = None if attach is None else attach.to
+        self._subtask_sha256 = subtask_fingerprints(compiled)
+        self._sha256 = fingerprint(compiled, load.objects())
 
     # ------------------------------------------------------------------------ set-up
 
@@ -393,16 +392,12 @@ class Runner:
                 f"{resume} is a log of operation {operation!r}, not {self.compiled.name!r}"
             )
         recorded = run.get("compiled_sha256")
-        if (
-            recorded is not None
-            and recorded != fingerprint(self.compiled, self.load.objects())
-            and not self.options.force
-        ):
+        if recorded is not None and recorded != self._sha256 and not self.options.force:
             try:
                 before = json.loads(run.get("subtask_sha256", "{}"))
             except ValueError:
                 before = {}
-            changes = changed_subtasks(before, subtask_fingerprints(self.compiled))
+            changes = changed_subtasks(before, self._subtask_sha256)
             raise ResumeError(
                 f"{resume} was run with another version of {self.compiled.name}: "
                 f"{'; '.join(changes)}. Run it from the start, or give --force to resume "
@@ -464,8 +459,8 @@ class Runner:
                 seed=self._seed(),
                 robot=self.robot.name,
                 metadata={
-                    "compiled_sha256": fingerprint(self.compiled, self.load.objects()),
-                    "subtask_sha256": json.dumps(subtask_fingerprints(self.compiled)),
+                    "compiled_sha256": self._sha256,
+                    "subtask_sha256": json.dumps(self._subtask_sha256),
                 },
             )
         )

@@ -21,6 +21,7 @@ from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from r2op.cli import app
+from tests.fuzz_paths import data_paths
 
 REPO = Path(__file__).resolve().parents[2]
 DATA: dict[str, Any] = yaml.safe_load((REPO / "operations" / "first_reach.yaml").read_text())
@@ -31,18 +32,7 @@ FRAMES = [
 DOCUMENTED = {0, 1, 2, 3, 4, 74}
 
 
-def _paths(data: Any, prefix: tuple[Any, ...] = ()) -> list[tuple[Any, ...]]:
-    found = [prefix] if prefix else []
-    if isinstance(data, dict):
-        for key, value in data.items():
-            found += _paths(value, (*prefix, key))
-    elif isinstance(data, list):
-        for index, value in enumerate(data):
-            found += _paths(value, (*prefix, index))
-    return found
-
-
-PATHS = _paths(DATA)
+PATHS = data_paths(DATA)
 values = st.one_of(
     st.floats(-2.0, 2.0),
     st.sampled_from(FRAMES),

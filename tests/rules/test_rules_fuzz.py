@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from r2op.check.validate import ValidationReport, validate_files
+from tests.fuzz_paths import data_paths
 
 CTB = Path(__file__).resolve().parents[1] / "corpus" / "valid" / "ctb_retrieval.yaml"
 DATA: dict[str, Any] = yaml.safe_load(CTB.read_text(encoding="utf-8"))
@@ -44,18 +45,7 @@ def check(report: ValidationReport) -> None:
         assert d.message and d.span is not None, d
 
 
-def _paths(data: Any, prefix: tuple[Any, ...] = ()) -> list[tuple[Any, ...]]:
-    found = [prefix] if prefix else []
-    if isinstance(data, dict):
-        for key, value in data.items():
-            found += _paths(value, (*prefix, key))
-    elif isinstance(data, list):
-        for index, value in enumerate(data):
-            found += _paths(value, (*prefix, index))
-    return found
-
-
-PATHS = _paths(DATA)
+PATHS = data_paths(DATA)
 scalars = st.one_of(
     st.sampled_from(NAMES),
     st.floats(allow_nan=True, allow_infinity=True),

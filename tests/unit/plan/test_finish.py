@@ -24,14 +24,13 @@ def test_every_sample_is_within_the_spacing_of_a_checked_one(
     rng = np.random.default_rng(seed)
     xs = np.cumsum(rng.normal(0.0, step, (n, dof)), axis=0)
     scales = spacing * rng.uniform(0.5, 2.0, dof)
-    covered = rng.random(n) < rng.random()  # samples a checked waypoint already covers
-    for given_covered in (None, covered):
-        chosen = _spaced(xs, scales, given_covered)
+    nothing = np.zeros(n, dtype=bool)
+    some = rng.random(n) < rng.random()  # samples a checked waypoint already covers
+    for covered in (nothing, some):
+        chosen = _spaced(xs, scales, covered)
         assert np.all(np.diff(chosen) > 0)
-        need = np.arange(n) if given_covered is None else np.flatnonzero(~covered)
-        assert not np.isin(
-            chosen, np.flatnonzero(covered) if given_covered is not None else []
-        ).any()
+        assert not covered[chosen].any()
+        need = np.flatnonzero(~covered)
         if not len(need):
             assert not len(chosen)
             continue
@@ -45,5 +44,6 @@ def test_a_slow_trajectory_is_checked_sparsely_and_a_fast_one_densely() -> None:
     slow = np.linspace(0.0, 0.105, 1001)[:, None]  # ~1e-4 per sample
     fast = np.linspace(0.0, 20.0, 1001)[:, None]  # 2e-2 per sample
     spacing = np.array([0.01])
-    assert len(_spaced(slow, spacing)) == 11  # one per 0.01 of travel
-    assert len(_spaced(fast, spacing)) == 1001
+    nothing = np.zeros(1001, dtype=bool)
+    assert len(_spaced(slow, spacing, nothing)) == 11  # one per 0.01 of travel
+    assert len(_spaced(fast, spacing, nothing)) == 1001

@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from r2op.spec.load import LoadResult, load_operation_text
+from tests.fuzz_paths import data_paths
 
 YAML_LINE_BREAK = re.compile("\r\n|[\r\n\x85\u2028\u2029]")
 FUZZ = settings(
@@ -104,17 +105,6 @@ values = st.recursive(
 )
 
 
-def _paths(data: Any, prefix: tuple[Any, ...] = ()) -> list[tuple[Any, ...]]:
-    found = [prefix] if prefix else []
-    if isinstance(data, dict):
-        for key, value in data.items():
-            found += _paths(value, (*prefix, key))
-    elif isinstance(data, list):
-        for index, value in enumerate(data):
-            found += _paths(value, (*prefix, index))
-    return found
-
-
 def _copy(data: Any) -> Any:
     if isinstance(data, dict):
         return {k: _copy(v) for k, v in data.items()}
@@ -149,7 +139,7 @@ def test_structural_mutations_of_a_valid_operation(
     mutations = data.draw(
         st.lists(
             st.tuples(
-                st.sampled_from(_paths(ctb_data)),
+                st.sampled_from(data_paths(ctb_data)),
                 st.sampled_from(["set", "delete", "add"]),
                 values,
             ),
