@@ -36,7 +36,7 @@ from dataclasses import replace
 import numpy as np
 
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
-from r2op.plan.planner import PlannerOptions, PlanningProblem, PlanResult, plan
+from r2op.plan.planner import PlanningOptions, PlanningProblem, PlanResult, plan
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import Robot
 
@@ -235,7 +235,7 @@ def run(problems: list[str], variants: list[str], seeds: int, time_limit: float)
         for variant in variants:
             results, seconds = [], []
             for seed in range(seeds):
-                options = PlannerOptions(seed=seed, time_limit=time_limit, **VARIANTS[variant])  # type: ignore[arg-type]
+                options = PlanningOptions(seed=seed, time_limit=time_limit, **VARIANTS[variant])  # type: ignore[arg-type]
                 began = time.perf_counter()
                 results.append(plan(problem, options))
                 seconds.append(time.perf_counter() - began)

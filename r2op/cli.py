@@ -1,6 +1,6 @@
 """The ``r2op`` command line: parse arguments, call the API, render, map to exit codes.
 
-Exit codes are decided here and only here (:class:`ExitCode`).
+Exit codes are decided here and only here (:class:`r2op.codes.ExitCode`).
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
+from r2op.codes import NOTHING_LEFT, RUN_EXITS, SUBTASK_NOT_PLANNED, ExitCode
 from r2op.errors import R2opError
 
 if TYPE_CHECKING:
@@ -29,20 +30,6 @@ if TYPE_CHECKING:
     from r2op.language.load import LoadResult
     from r2op.plan.operation import SubtaskPlan
     from r2op.progress import SubtaskProgress
-
-
-class ExitCode(enum.IntEnum):
-    """Process exit codes of every r2op command."""
-
-    OK = 0
-    INVALID = 1  # the operation has errors (or warnings with --strict)
-    USAGE = 2  # bad arguments, a file that does not exist, an unknown robot given directly
-    PLANNING_FAILED = 3
-    EXECUTION_FAULT = 4
-    INTERNAL = 70  # a bug of r2op (reported, never a traceback); the run log is closed
-    IO_ERROR = 74  # an output could not be written (a full disk); the run log is closed
-    INTERRUPTED = 130  # Ctrl-C: the robot stopped, the log closed
-    TERMINATED = 143  # SIGTERM (a job scheduler, `kill`): as Ctrl-C
 
 
 app = typer.Typer(
@@ -163,6 +150,29 @@ def _user_errors(kind: type[R2opError] = R2opError) -> Iterator[None]:
     except kind as error:
         errors.print(f"[bold red]error:[/] {escape(str(error))}")
         _exit(ExitCode.USAGE)
+
+
+SIGTERM_MESSAGE = "terminated (SIGTERM)"
+"""What a SIGTERM's :class:`KeyboardInterrupt` says (:func:`_sigterm_interrupts`)."""
+
+
+@contextmanager
+def _sigterm_interrupts() -> Iterator[list[int]]:
+    """SIGTERM as Ctrl-C while inside: the first raises :class:`KeyboardInterrupt`
+    (:data:`SIGTERM_MESSAGE`) and is appended to the yielded list, later ones are ignored (so that
+    what it stops can close its log or children); the previous handler is restored after."""
+    terminated: list[int] = []
+
+    def stop(signum: int, frame: object) -> None:
+        terminated.append(signum)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        raise KeyboardInterrupt(SIGTERM_MESSAGE)
+
+    previous = signal.signal(signal.SIGTERM, stop)
+    try:
+        yield terminated
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _readable_or_exit(path: Path, what: str = "file", *, stdin: bool = True) -> None:
@@ -368,8 +378,8 @@ def _check_names(compiled: CompiledOperation, first: str | None, last: str | Non
         if name is not None and name not in known:
             from r2op.errors import did_you_mean
 
-            close = did_you_mean(name, known)
-            hint = f' — did you mean "{close[0]}"?' if close else f"; subtasks: {', '.join(known)}"
+            close = did_you_mean(name, known, quote='"')
+            hint = f" — {close}" if close else f"; subtasks: {', '.join(known)}"
             errors.print(f'[bold red]error:[/] no subtask "{name}"{hint}')
             _exit(ExitCode.USAGE)
     if first is not None and last is not None and known.index(first) > known.index(last):
@@ -511,8 +521,8 @@ def _planning_failed(compiled: CompiledOperation, failure: SubtaskPlan, then: st
     span = compiled.subtasks[failure.index].span
     where = f"{span.file}:{span.line}:{span.column}: " if span is not None else ""
     errors.print(
-        f"{escape(where)}[bold red]error\\[P201][/] subtask {failure.name!r} could not be "
-        f"planned: {escape(failure.message or '')}{escape(then)}",
+        f"{escape(where)}[bold red]error\\[{SUBTASK_NOT_PLANNED}][/] subtask {failure.name!r} "
+        f"could not be planned: {escape(failure.message or '')}{escape(then)}",
         soft_wrap=True,
     )
     if failure.hint is not None:
@@ -633,35 +643,26 @@ def run(
 
         with _user_errors(CollisionWorldError):  # a mesh coal's loader refuses
             runner = Runner(compiled, load, robot, options, log=log, progress=report)
-        terminated: list[int] = []
-
-        def stop(signum: int, frame: object) -> None:
-            terminated.append(signum)
-            signal.signal(signal.SIGTERM, signal.SIG_IGN)  # once: let the log close
-            raise KeyboardInterrupt("terminated (SIGTERM)")
-
-        previous = signal.signal(signal.SIGTERM, stop)  # stop the robot, close the log
-        try:
-            outcome = runner.run(resume=resume)
-        except NothingLeftError as nothing:
-            errors.print(escape(str(nothing)))
-            if output is SummaryFormat.json:
-                _write_stop(compiled.name, "nothing_left", str(nothing))
-            _exit(ExitCode.OK)
-        except ResumeError as error:
-            errors.print(f"[bold red]error:[/] {escape(str(error))}")
-            _exit(ExitCode.USAGE)
-        except LogWriteError as error:  # the log could not even be created
-            errors.print(f"[bold red]error:[/] cannot write {log}: {error.strerror or error}")
-            _exit(ExitCode.IO_ERROR)
-        except KeyboardInterrupt as interrupt:  # before the run and its log got going
-            why = str(interrupt) or "interrupted (Ctrl-C)"
-            errors.print(f"[bold red]stopped:[/] {escape(why)} before the first subtask")
-            if output is SummaryFormat.json:
-                _write_stop(compiled.name, "interrupted", f"{why} before the first subtask")
-            _exit(ExitCode.TERMINATED if terminated else ExitCode.INTERRUPTED)
-        finally:
-            signal.signal(signal.SIGTERM, previous)
+        with _sigterm_interrupts() as terminated:  # stop the robot, close the log
+            try:
+                outcome = runner.run(resume=resume)
+            except NothingLeftError as nothing:
+                errors.print(escape(str(nothing)))
+                if output is SummaryFormat.json:
+                    _write_stop(compiled.name, NOTHING_LEFT, str(nothing))
+                _exit(ExitCode.OK)
+            except ResumeError as error:
+                errors.print(f"[bold red]error:[/] {escape(str(error))}")
+                _exit(ExitCode.USAGE)
+            except LogWriteError as error:  # the log could not even be created
+                errors.print(f"[bold red]error:[/] cannot write {log}: {error.strerror or error}")
+                _exit(ExitCode.IO_ERROR)
+            except KeyboardInterrupt as interrupt:  # before the run and its log got going
+                why = str(interrupt) or "interrupted (Ctrl-C)"
+                errors.print(f"[bold red]stopped:[/] {escape(why)} before the first subtask")
+                if output is SummaryFormat.json:
+                    _write_stop(compiled.name, "interrupted", f"{why} before the first subtask")
+                _exit(ExitCode.TERMINATED if terminated else ExitCode.INTERRUPTED)
     if output is SummaryFormat.json:
         _print_json(run_data(outcome, compiled))
     elif not _state.quiet:
@@ -689,13 +690,9 @@ def run(
         errors.print(f"  [bold]hint:[/] {escape(planner_hint)}", soft_wrap=True)
     if done is not None:
         errors.print(f"completed up to {done.name!r}; to continue: {resume_with}")
-    codes = {
-        "planning_failed": ExitCode.PLANNING_FAILED,
-        "interrupted": ExitCode.TERMINATED if terminated else ExitCode.INTERRUPTED,
-        "error": ExitCode.INTERNAL,
-        "io_error": ExitCode.IO_ERROR,
-    }
-    _exit(codes.get(outcome.status, ExitCode.EXECUTION_FAULT))
+    if terminated and outcome.status == "interrupted":
+        _exit(ExitCode.TERMINATED)
+    _exit(RUN_EXITS[outcome.status].exit)
 
 
 @app.command()
@@ -1096,7 +1093,7 @@ def sweep(
     from r2op.robot.collision import CollisionWorldError
     from r2op.robot.model import Robot
     from r2op.sweep import to_csv, to_json
-    from r2op.sweep.engine import SweepError, run_local, run_ray
+    from r2op.sweep.engine import Collected, SweepError, run_local, run_ray
     from r2op.sweep.progress import sweep_progress
     from r2op.sweep.summary import summarise, summary_tables
     from r2op.sweep.task import SweepSpec, SweepTask
@@ -1109,41 +1106,30 @@ def sweep(
         task.warm_up()  # the robot's collision shapes, built once before the children fork
     usable = getattr(os, "sched_getaffinity", None)  # the cores this process may use (Linux)
     workers = jobs or (len(usable(0)) if usable is not None else os.cpu_count() or 1)
-    rows: list[Row] = []
+    collected = Collected(len(chosen))  # kept when interrupted
     progress = sweep_progress(errors, len(chosen), quiet=_state.quiet)
 
     def arrived(row: Row) -> None:
-        rows.append(row)
         progress.advance(progress.task_ids[0])
         progress.refresh()
 
-    terminated: list[int] = []
-
-    def stop(signum: int, frame: object) -> None:
-        terminated.append(signum)
-        signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        raise KeyboardInterrupt("terminated (SIGTERM)")
-
-    previous = signal.signal(signal.SIGTERM, stop)  # stop the children, keep the rows so far
     began = time.perf_counter()
-    try:
-        with progress, _user_errors(SweepError):
-            if engine is Engine.ray:
-                names = [s.name for s in compiled.subtasks]
-                sha256 = fingerprint(compiled, load.objects())
-                run_ray(
-                    spec, chosen, names, sha256, jobs=jobs, address=address,
-                    on_row=arrived, on_tick=progress.refresh,
-                )  # fmt: skip
-            else:
-                run_local(task, chosen, workers, arrived, progress.refresh)
-    except KeyboardInterrupt:
-        terminated.append(0)
-    finally:
-        signal.signal(signal.SIGTERM, previous)
+    with _sigterm_interrupts() as terminated:  # stop the children, keep the rows so far
+        try:
+            with progress, _user_errors(SweepError):
+                if engine is Engine.ray:
+                    names = [s.name for s in compiled.subtasks]
+                    sha256 = fingerprint(compiled, load.objects())
+                    run_ray(
+                        spec, chosen, names, sha256, jobs=jobs, address=address,
+                        on_row=arrived, on_tick=progress.refresh, into=collected,
+                    )  # fmt: skip
+                else:
+                    run_local(task, chosen, workers, arrived, progress.refresh, into=collected)
+        except KeyboardInterrupt:
+            terminated.append(0)
     wall = time.perf_counter() - began
-    order = {seed: i for i, seed in enumerate(chosen)}
-    rows.sort(key=lambda r: order[r.seed])
+    rows = collected.rows()
     summary = summarise(compiled.name, rows, run=execute)
     mode = "run" if execute else "plan"
     shown_jobs = jobs or (workers if engine is Engine.local else None)  # Ray: its CPUs
@@ -1173,7 +1159,7 @@ def sweep(
         text = to_csv(rows) if fmt is SweepFormat.csv else to_json(meta, rows, summary)
         _write_or_exit(out, text)
     if terminated:
-        why = "terminated (SIGTERM)" if terminated[0] else "interrupted (Ctrl-C)"
+        why = SIGTERM_MESSAGE if terminated[0] else "interrupted (Ctrl-C)"
         errors.print(f"[bold red]stopped:[/] {why} after {len(rows)} of {len(chosen)} runs")
         _exit(ExitCode.TERMINATED if terminated[0] else ExitCode.INTERRUPTED)
 

@@ -15,9 +15,11 @@ class R2opError(Exception):
     """Base class of every error r2op raises."""
 
 
-def did_you_mean(name: str, candidates: Iterable[str], *, n: int = 3) -> list[str]:
-    """Return up to ``n`` candidates close to ``name``, best first."""
-    return difflib.get_close_matches(name, list(candidates), n=n, cutoff=0.6)
+def did_you_mean(name: str, candidates: Iterable[str], *, quote: str = "`") -> str | None:
+    """``did you mean `x`?`` for the candidate closest to ``name`` (quoted with ``quote``), or
+    None when none is close. The one builder of this hint, for diagnostics and errors alike."""
+    close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.6)
+    return f"did you mean {quote}{close[0]}{quote}?" if close else None
 
 
 class NameNotFoundError(R2opError, KeyError):
@@ -28,13 +30,13 @@ class NameNotFoundError(R2opError, KeyError):
     def __init__(self, name: str, available: Iterable[str]) -> None:
         self.name = name
         self.available = sorted(available)
-        self.suggestions = did_you_mean(name, self.available)
+        self.hint = did_you_mean(name, self.available, quote='"')
         super().__init__(name)
 
     def __str__(self) -> str:
         message = f'{self.kind} "{self.name}" not found'
-        if self.suggestions:
-            return f'{message} — did you mean "{self.suggestions[0]}"?'
+        if self.hint is not None:
+            return f"{message} — {self.hint}"
         shown = ", ".join(self.available[:12])
         more = f", … ({len(self.available)} in all)" if len(self.available) > 12 else ""
         return f"{message}; available: {shown}{more}"

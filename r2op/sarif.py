@@ -4,7 +4,7 @@ scanning (GitHub's ``upload-sarif``, editors' SARIF viewers).
 One run, whose ``tool.driver`` lists every code ``r2op validate`` can report as a rule: the
 validator's rules (:data:`r2op.check.rules.RULES`, with their names and summaries, as in
 ``docs/rules.md``), the internal-error code, and the language layer's reading, model and file
-codes (:data:`r2op.language.codes.CODES`). Each diagnostic is one result with its ``ruleId`` and
+codes (:data:`r2op.codes.LANGUAGE`). Each diagnostic is one result with its ``ruleId`` and
 ``ruleIndex``, a ``level`` (``error``, ``warning`` or ``note``), its message (and ``help:``
 hint), and one physical location: the file as given (a relative path stays relative, against
 ``%SRCROOT%``, the current folder; ``<stdin>`` for standard input) and the span, whose
@@ -45,8 +45,8 @@ def _stage(code: str) -> str:
 def rules() -> list[dict[str, Any]]:
     """Every code ``r2op validate`` reports, as SARIF ``reportingDescriptor`` objects: the
     validator's rules in code order, the internal error, then the language layer's codes."""
-    from r2op.check.rules import INTERNAL, RULES
-    from r2op.language import codes
+    from r2op import codes
+    from r2op.check.rules import RULES
 
     out: list[dict[str, Any]] = []
     for rule in RULES:
@@ -62,23 +62,18 @@ def rules() -> list[dict[str, Any]]:
         out.append(descriptor)
     out.append(
         {
-            "id": INTERNAL,
-            "name": "internal-error",
+            "id": codes.INTERNAL_ERROR,
+            "name": codes.NAMES[codes.INTERNAL_ERROR],
             "shortDescription": {"text": "A rule crashed: a bug of r2op, please report it."},
             "defaultConfiguration": {"level": "error"},
             "properties": {"tags": ["internal"]},
         }
     )
-    names = {
-        value: key.lower().replace("_", "-")
-        for key, value in vars(codes).items()
-        if key.isupper() and isinstance(value, str) and value in codes.CODES
-    }
-    for code, meaning in sorted(codes.CODES.items()):
+    for code, meaning in sorted(codes.LANGUAGE.items()):
         out.append(
             {
                 "id": code,
-                "name": names.get(code, code),
+                "name": codes.NAMES[code],
                 "shortDescription": {"text": meaning[:1].upper() + meaning[1:] + "."},
                 "defaultConfiguration": {"level": "error"},
                 "properties": {"tags": [_stage(code)]},

@@ -1,12 +1,12 @@
 """The per-subtask analysis shared by the checker and the compiler: which frame roots each
 subtask and what moves (:mod:`root`), the constraint sort (Baker et al., "Robonaut 2 and You",
-Sec. IV-A, Fig. 3; :mod:`sort`), the merged constraint stacks and their relations
-(:mod:`stacks`), position volumes (:mod:`volumes`) and the small rigid-body maths the checks
-need without numpy (:mod:`geometry`).
+Sec. IV-A, Fig. 3; :mod:`sort`), the constraint stacks of each subtask (:mod:`entries`),
+collected by :mod:`stacks`, merged by :mod:`merge` and sequenced by :mod:`sequencing`,
+position volumes (:mod:`volumes`) and the small rigid-body maths the checks need without
+numpy (:mod:`geometry`).
 """
 
 from r2op.analysis.sort import (
-    WORLD,
     ConstraintOrder,
     CyclicConstraintsError,
     Sortable,
@@ -17,7 +17,6 @@ from r2op.analysis.sort import (
 )
 
 __all__ = [
-    "WORLD",
     "ConstraintOrder",
     "CyclicConstraintsError",
     "SortItem",

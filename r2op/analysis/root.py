@@ -66,7 +66,28 @@ def choose_root(
         held: frames of tight global constraints (fixed links), in source order.
         spanned: robot frames the goal constraints are relative to.
         free_floating: the robot may move with nothing held.
+
+    The choice depends on the graph and the arguments only, so it is memoised in the graph
+    (:meth:`KinematicGraph.cached`, until the graph changes): the subtasks of an operation
+    repeat a few stances.
     """
+    moved, constrained, held = tuple(moved), tuple(constrained), tuple(held)
+    spanned = frozenset(spanned)  # only tested for membership
+    key = ("choose_root", torso, moved, constrained, held, spanned, free_floating)
+    return graph.cached(
+        key, lambda: _choose(graph, torso, moved, constrained, held, spanned, free_floating)
+    )
+
+
+def _choose(
+    graph: KinematicGraph,
+    torso: str,
+    moved: tuple[str, ...],
+    constrained: tuple[str, ...],
+    held: tuple[str, ...],
+    spanned: frozenset[str],
+    free_floating: bool,
+) -> RootChoice:
     subtree = graph.subtree_set(torso)
     if (
         moved

@@ -33,10 +33,7 @@ from dataclasses import dataclass
 from typing import Generic, Protocol, TypeVar
 
 from r2op.errors import FrameNotFound, R2opError
-from r2op.robot.graph import Edge, KinematicGraph
-
-WORLD = "world"
-"""The name of the world frame, a root of its own in :func:`frame_graph`."""
+from r2op.robot.graph import WORLD, Edge, KinematicGraph
 
 _SortKey = tuple[float, str, str, int]
 

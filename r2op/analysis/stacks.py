@@ -38,6 +38,9 @@ Sequencing: releasing an object that is not held is ``R301``, grasping one that 
 held ``R302``. Names the robot or scene does not have are left to the validator's name rules:
 entries that use them are skipped here.
 
+The entries and stacks are :mod:`r2op.analysis.entries`; merging is :mod:`r2op.analysis.merge`,
+the sequencing state :mod:`r2op.analysis.sequencing`; this module collects them.
+
 Grounding: every motion subtask's root frame and moving joints are chosen here, once
 (:func:`r2op.analysis.root.choose_root`, kept in :attr:`SubtaskConstraints.choice`); a motion
 that nothing holds — no fixed link, a goal not on the upper body alone, on a robot that is
@@ -46,185 +49,44 @@ not free-floating — is error ``R208``, which the compiler would otherwise find
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Literal, Protocol
+from typing import Protocol
 
-from r2op.analysis.geometry import pose_transform, quat_matrix, rotate, rpy_matrix, transpose
+from r2op import codes
+from r2op.analysis.entries import (
+    ConstraintEntry,
+    FrameNames,
+    Origin,
+    SubtaskConstraints,
+    WaypointGoal,
+    constrained_dimensions,
+)
+from r2op.analysis.merge import merge
 from r2op.analysis.root import RootChoice, choose_root
-from r2op.analysis.sort import WORLD, CyclicConstraintsError, frame_graph, sort_constraints
-from r2op.analysis.volumes import disjoint, inside, solid
+from r2op.analysis.sequencing import act, docks_before_motion
+from r2op.analysis.sort import CyclicConstraintsError, frame_graph, sort_constraints
 from r2op.diagnostics import Diagnostic, Severity, Span
 from r2op.errors import R2opError
 from r2op.language.load import LoadResult
 from r2op.language.models import (
     Constraint,
-    DockAction,
-    GraspAction,
-    GripperAction,
     JointsGoal,
     Operation,
     OrientationTolerance,
-    Pose,
     PoseGoal,
-    PositionVolume,
-    ReleaseAction,
-    SceneObject,
     SphereVolume,
     Subtask,
     WaypointsGoal,
 )
 from r2op.language.source import PathElement
-from r2op.robot.description import EndEffector
 from r2op.robot.folder import RobotFolder
-from r2op.robot.graph import KinematicGraph
+from r2op.robot.graph import WORLD, KinematicGraph
 
-__all__ = [
-    "CODES",
-    "CONFLICTING",
-    "CYCLIC",
-    "DUPLICATE",
-    "GRASP_HELD",
-    "OVER_CONSTRAINED_CHAIN",
-    "OVER_CONSTRAINED_FRAME",
-    "REDUNDANT",
-    "RELEASE_NOT_HELD",
-    "STATIC_FRAME",
-    "UNGROUNDED",
-    "ConstraintEntry",
-    "SubtaskConstraints",
-    "WaypointGoal",
-    "collect",
-    "constrained_dimensions",
-    "resolve_effector",
-]
-
-DUPLICATE = "R201"
-REDUNDANT = "R202"
-CONFLICTING = "R203"
-OVER_CONSTRAINED_FRAME = "R204"
-OVER_CONSTRAINED_CHAIN = "R205"
-CYCLIC = "R206"
-STATIC_FRAME = "R207"
-UNGROUNDED = "R208"
-RELEASE_NOT_HELD = "R301"
-GRASP_HELD = "R302"
-CODES = (
-    DUPLICATE,
-    REDUNDANT,
-    CONFLICTING,
-    OVER_CONSTRAINED_FRAME,
-    OVER_CONSTRAINED_CHAIN,
-    CYCLIC,
-    STATIC_FRAME,
-    UNGROUNDED,
-    RELEASE_NOT_HELD,
-    GRASP_HELD,
-)
-"""The codes this analysis reports; the validator's rules of the same codes show them."""
+__all__ = ["collect"]
 
 FLOATING_DOF = 6
 """Degrees of freedom of the free-flyer base, when no link is fixed."""
-
-Origin = Literal["fixed", "path", "goal"]
-_HOLDS_AT_GOAL = {"fixed": 0, "path": 0, "goal": 1}  # 0: holds on the whole path
-
-
-@dataclass(frozen=True)
-class ConstraintEntry:
-    """One constraint c(i, j) of a subtask, resolved.
-
-    Attributes:
-        name: The named constraint it came from (None: inline, a fixed link or a waypoint).
-        origin: ``fixed`` (a fixed or docked link), ``path`` or ``goal``.
-        frame: The constrained frame j (a robot link, or a held object or object frame).
-        base: The base frame i (``world``, an object or object frame, or a robot frame).
-        relative: The base moves with the robot (a robot frame, or a held object).
-        order: Source order within the subtask, unique (fixed, then path, then goal).
-        target: The centre of the volumes in the base frame, or ``current`` (fixed links).
-        position: The position volume, or None (free).
-        orientation: Tolerances [rad] about the target's X, Y, Z (``inf`` = free), or None.
-        span: Where it is written (for a named constraint: where the subtask names it).
-    """
-
-    name: str | None
-    origin: Origin
-    frame: str
-    base: str
-    relative: bool
-    order: int
-    target: Pose | Literal["current"]
-    position: PositionVolume | None
-    orientation: tuple[float, float, float] | None
-    span: Span | None
-
-    def label(self) -> str:
-        """How diagnostics name this constraint."""
-        if self.name is not None:
-            return f"constraint `{self.name}`"
-        if self.origin == "fixed":
-            return f"fixed link `{self.frame}`"
-        return f"{self.origin} constraint on `{self.frame}` relative to `{self.base}`"
-
-
-@dataclass(frozen=True)
-class WaypointGoal:
-    """One waypoint of a ``{waypoints: object/set}`` goal, in sequence order.
-
-    Attributes:
-        index: Position in the set's sequence, from 0.
-        goal: The waypoint's goal entries (one, merged with the fixed and path entries).
-        contact: From this waypoint on, the set's ``allow`` links may touch the object.
-        allow: The (link pattern, object) pairs allowed to touch from this waypoint on
-            (empty before the first ``contact: true`` waypoint).
-    """
-
-    index: int
-    goal: tuple[ConstraintEntry, ...]
-    contact: bool
-    allow: tuple[tuple[str, str], ...]
-
-
-@dataclass(frozen=True)
-class SubtaskConstraints:
-    """The merged constraint stacks of one subtask, and the sequencing state it runs in.
-
-    Attributes:
-        index: Position of the subtask in ``subtasks:``, from 0.
-        name: The subtask's name.
-        fixed: Fixed-link entries (explicit ``fixed:`` links, then docked grippers).
-        path: Path entries, after merging.
-        goal: Goal entries, after merging (empty for joint, pose and waypoint goals).
-        held: Objects attached to the robot while this subtask runs (before its action).
-        waypoint_goals: A waypoints goal, expanded; empty otherwise.
-        attachments: Held object → the link holding it.
-        docked: Gripper tip links docked (and so fixed) while this subtask runs.
-        root: The root frame f_R of the sort: the first fixed link, else the URDF root.
-        action: Whether the subtask is an action rather than a motion.
-        choice: A motion's root frame and moving joints (None for an action, and for a
-            motion with a name the robot or scene does not define).
-    """
-
-    index: int
-    name: str
-    fixed: tuple[ConstraintEntry, ...]
-    path: tuple[ConstraintEntry, ...]
-    goal: tuple[ConstraintEntry, ...]
-    held: frozenset[str]
-    waypoint_goals: tuple[WaypointGoal, ...] = ()
-    attachments: tuple[tuple[str, str], ...] = ()
-    docked: frozenset[str] = field(default_factory=frozenset)
-    root: str = ""
-    action: bool = False
-    choice: RootChoice | None = None
-
-    def goal_stacks(self) -> list[tuple[ConstraintEntry, ...]]:
-        """Every set of entries that must hold together at a goal, fixed and path included."""
-        base = (*self.fixed, *self.path)
-        if self.waypoint_goals:
-            return [(*base, *w.goal) for w in self.waypoint_goals]
-        return [(*base, *self.goal)]
 
 
 class _HasLoad(Protocol):
@@ -232,53 +94,7 @@ class _HasLoad(Protocol):
     def load(self) -> LoadResult: ...
 
 
-def constrained_dimensions(entry: ConstraintEntry) -> int:
-    """Position (3 when bounded) plus orientation axes bounded tighter than π."""
-    dims = 3 if entry.position is not None else 0
-    if entry.orientation is not None:
-        dims += sum(1 for t in entry.orientation if t < math.pi)
-    return dims
-
-
-def resolve_effector(robot: RobotFolder, name: str) -> tuple[str, EndEffector] | None:
-    """The end effector a gripper name means: its name (with or without the robot's link
-    prefix, e.g. ``right_foot`` or ``r2/right_foot``), its tip link, or a frame prefix of its
-    tip (``r2/right_leg/gripper`` for ``r2/right_leg/gripper/tip``)."""
-    for ee_name, ee in robot.description.end_effectors.items():
-        prefix = ee.tip.split("/", 1)[0] + "/" if "/" in ee.tip else ""
-        if name in (ee_name, prefix + ee_name, ee.tip) or ee.tip.startswith(name + "/"):
-            return ee_name, ee
-    return None
-
-
 # --- the analysis ------------------------------------------------------------------------
-
-
-class _Names:
-    """What a frame name refers to, given the robot, the objects and what is held."""
-
-    def __init__(self, robot: RobotFolder, objects: dict[str, SceneObject]) -> None:
-        self.links = frozenset(robot.tree.links)
-        self.objects = objects
-
-    def object_of(self, name: str) -> str | None:
-        """The object a name is (``ctb``) or is a frame of (``ctb/strap_front``), if known."""
-        if name in self.objects:
-            return name
-        head, _, rest = name.partition("/")
-        if head in self.objects and rest in self.objects[head].frames:
-            return head
-        return None
-
-    def known(self, name: str) -> bool:
-        return name == WORLD or name in self.links or self.object_of(name) is not None
-
-    def link_of(self, name: str, held: dict[str, str]) -> str | None:
-        """The robot link a frame moves with, or None when it does not move with the robot."""
-        if name in self.links:
-            return name
-        obj = self.object_of(name)
-        return held.get(obj) if obj is not None else None
 
 
 @dataclass
@@ -286,7 +102,7 @@ class _Analysis:
     load: LoadResult
     operation: Operation
     robot: RobotFolder
-    names: _Names
+    names: FrameNames
     diagnostics: list[Diagnostic] = field(default_factory=list)
     _graphs: dict[frozenset[tuple[str, str]], KinematicGraph | None] = field(default_factory=dict)
     _chains: dict[tuple[str, str], frozenset[str]] = field(default_factory=dict)
@@ -317,7 +133,7 @@ class _Analysis:
         if self.names.link_of(frame, held) is None:
             what = "the world frame" if frame == WORLD else f"object `{frame}`, which is not held,"
             self.report(
-                STATIC_FRAME,
+                codes.STATIC_FRAME,
                 Severity.ERROR,
                 f"the constrained frame is {what} and does not move with the robot",
                 span,
@@ -414,100 +230,6 @@ class _Analysis:
             out.append((k, e, waypoint.contact, allowed))
         return out
 
-    # --- merging ---
-
-    def merge(
-        self, kept: list[ConstraintEntry], entries: Iterable[ConstraintEntry]
-    ) -> list[ConstraintEntry]:
-        kept = list(kept)
-        for e in entries:
-            self._add(kept, e)
-        return kept
-
-    def _add(self, kept: list[ConstraintEntry], e: ConstraintEntry) -> None:
-        for i, k in enumerate(kept):
-            if k.frame != e.frame:
-                continue
-            if k.base != e.base:
-                if "fixed" in (k.origin, e.origin):
-                    self._over(k, e, f"is fixed and also bounded relative to `{e.base}`")
-                    return
-                continue
-            relation = _relation(k, e)
-            if relation == "equal":
-                self.report(
-                    DUPLICATE,
-                    Severity.WARNING,
-                    f"{e.label()} repeats {k.label()}{_at(k, e)}",
-                    e.span,
-                    "remove one of them; the constraint is kept once",
-                )
-                return
-            if relation == "first_inside":  # k precedes e, so k holds wherever e must
-                self.report(
-                    REDUNDANT,
-                    Severity.WARNING,
-                    f"{e.label()} is redundant: {k.label()}{_at(k, e)} is tighter and holds "
-                    "wherever it does",
-                    e.span,
-                    "remove it; the tighter constraint is kept",
-                )
-                return
-            if relation == "second_inside":
-                if e.origin == k.origin:
-                    self.report(
-                        REDUNDANT,
-                        Severity.WARNING,
-                        f"{k.label()} is redundant: {e.label()}{_at(e, k)} is tighter",
-                        k.span,
-                        "remove it; the tighter constraint is kept",
-                    )
-                    kept[i] = e
-                    return
-                if k.origin == "fixed":
-                    self._over(k, e, f"is fixed and also bounded by {e.label()}")
-                    return
-                continue  # a goal tighter than a path constraint: both hold
-            if relation == "disjoint":
-                self.report(
-                    CONFLICTING,
-                    Severity.ERROR,
-                    f"{e.label()} conflicts with {k.label()}{_at(k, e)}: their volumes do "
-                    "not overlap, so no pose satisfies both",
-                    e.span,
-                    "move the targets or widen the volumes so that they overlap",
-                )
-                return
-            if relation == "overlap":
-                if k.origin == "fixed":
-                    self._over(k, e, f"is fixed and also bounded by {e.label()}")
-                    return
-                if k.origin == e.origin:
-                    self._over(
-                        k,
-                        e,
-                        f"is bounded twice relative to `{e.base}` in one stack, by {k.label()} "
-                        f"and {e.label()}, and neither contains the other",
-                    )
-                    return
-        kept.append(e)
-
-    def _over(self, k: ConstraintEntry, e: ConstraintEntry, what: str) -> None:
-        hint = (
-            f"drop `{e.frame}` from `fixed:` or drop the other constraint"
-            if "fixed" in (k.origin, e.origin)
-            else "merge them into one constraint"
-        )
-        self.report(
-            OVER_CONSTRAINED_FRAME,
-            Severity.ERROR,
-            f"frame `{e.frame}` is over-constrained: it {what}{_at(k, e)}",
-            e.span,
-            hint,
-        )
-
-    # --- chains and cycles ---
-
     def chain(self, a: str, b: str) -> frozenset[str]:
         key = (a, b) if a <= b else (b, a)
         if key not in self._chains:
@@ -547,7 +269,7 @@ class _Analysis:
                 others = ", ".join(c.label() for c in family if c is not e)
                 with_others = f" (with {others})" if others else ""
                 self.report(
-                    OVER_CONSTRAINED_CHAIN,
+                    codes.OVER_CONSTRAINED_CHAIN,
                     Severity.ERROR,
                     f"{total} constrained dimensions on the chain from `{start}` to `{e.frame}`"
                     f"{with_others}, which has only {available} degrees of freedom",
@@ -620,7 +342,7 @@ class _Analysis:
         )
         if choice.reason == "ungrounded":
             self.report(
-                UNGROUNDED,
+                codes.UNGROUNDED,
                 Severity.ERROR,
                 f"subtask `{subtask.name}` moves the robot but nothing holds it: no fixed "
                 "link, and its goal is not on the upper body alone",
@@ -649,7 +371,7 @@ class _Analysis:
             steps = [c.frame for c in cycle] + [cycle[0].frame] if cycle else []
             labels = ", ".join(c.label() for c in cycle)
             self.report(
-                CYCLIC,
+                codes.CYCLIC_CONSTRAINTS,
                 Severity.ERROR,
                 "cyclic relative constraints: " + " → ".join(steps) + f" ({labels})",
                 cycle[0].span if cycle else None,
@@ -658,109 +380,6 @@ class _Analysis:
             )
         except (R2opError, ValueError):
             return
-
-
-def _at(first: ConstraintEntry, second: ConstraintEntry) -> str:
-    """`` (at LINE:COL)`` pointing at ``first`` when it is written elsewhere than ``second``."""
-    if first.span is None or first.span == second.span:
-        return ""
-    return f" (at {first.span.line}:{first.span.column})"
-
-
-def _target_rotation(target: Pose | Literal["current"]) -> object:
-    if target == "current":
-        return "current"
-    assert isinstance(target, Pose)
-    if target.quat is not None:
-        return tuple(round(x, 9) for x in quat_matrix(target.quat))
-    if target.rpy is not None:
-        return tuple(round(x, 9) for x in rpy_matrix(target.rpy))
-    return (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
-
-
-_Part = Literal["equal", "first_inside", "second_inside", "disjoint", "overlap", "free"]
-
-
-def _position_relation(k: ConstraintEntry, e: ConstraintEntry) -> _Part:
-    a, b = k.position, e.position
-    if a is None and b is None:
-        return "free"
-    if a is None:
-        return "second_inside"
-    if b is None:
-        return "first_inside"
-    same_target = k.target == e.target
-    if a == b and same_target:
-        return "equal"
-    sa, sb = solid(a), solid(b)
-    if sa is None or sb is None:
-        return "overlap"
-    if k.target == "current" or e.target == "current":
-        if not same_target:
-            return "overlap"
-        d: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    else:
-        assert isinstance(k.target, Pose) and isinstance(e.target, Pose)
-        if _target_rotation(k.target) != _target_rotation(e.target):
-            return "overlap"
-        rot = pose_transform(e.target)[0]
-        delta = tuple(x - y for x, y in zip(k.target.xyz, e.target.xyz, strict=True))
-        d = rotate(transpose(rot), delta)  # type: ignore[arg-type]
-    if disjoint(sb, sa, d):
-        return "disjoint"
-    first = inside(sa, sb, d)
-    second = inside(sb, sa, (-d[0], -d[1], -d[2]))
-    if first and second:
-        return "equal"
-    return "first_inside" if first else "second_inside" if second else "overlap"
-
-
-def _orientation_relation(k: ConstraintEntry, e: ConstraintEntry) -> _Part:
-    a, b = k.orientation, e.orientation
-    if a is None and b is None:
-        return "free"
-    if a is None:
-        return "second_inside"
-    if b is None:
-        return "first_inside"
-    if _target_rotation(k.target) != _target_rotation(e.target) or (
-        "current"
-        in (
-            k.target,
-            e.target,
-        )
-        and k.target != e.target
-    ):
-        return "overlap"
-    first = all(x <= y for x, y in zip(a, b, strict=True))
-    second = all(y <= x for x, y in zip(a, b, strict=True))
-    if first and second:
-        return "equal"
-    return "first_inside" if first else "second_inside" if second else "overlap"
-
-
-def _relation(k: ConstraintEntry, e: ConstraintEntry) -> str:
-    """How the pose sets of two constraints on one frame and base relate.
-
-    ``equal``, ``first_inside`` (k's set within e's: k is tighter), ``second_inside``,
-    ``disjoint``, ``overlap`` (both bound a common part and neither contains the other, or
-    it cannot be decided), or ``independent`` (one bounds only position, the other only
-    orientation).
-    """
-    parts = (_position_relation(k, e), _orientation_relation(k, e))
-    if "disjoint" in parts:
-        return "disjoint"
-    bounded = [p for p in parts if p != "free"]
-    if all(p == "equal" for p in bounded):
-        return "equal"
-    if all(p in ("equal", "first_inside") for p in bounded):
-        return "first_inside"
-    if all(p in ("equal", "second_inside") for p in bounded):
-        return "second_inside"
-    both_bound = (k.position is not None and e.position is not None) or (
-        k.orientation is not None and e.orientation is not None
-    )
-    return "overlap" if both_bound else "independent"
 
 
 def _load_of(source: LoadResult | _HasLoad) -> LoadResult:
@@ -784,11 +403,11 @@ def collect(
     operation = load.operation
     if operation is None:
         return [], []
-    analysis = _Analysis(load, operation, robot, _Names(robot, load.objects()))
+    analysis = _Analysis(load, operation, robot, FrameNames(robot, load.objects()))
     held: dict[str, str] = {}
     docked: dict[str, int] = {}
     result: list[SubtaskConstraints] = []
-    moved = False  # a motion subtask came before: a dock has a stance to descend from
+    stanceless = {i for i, _ in docks_before_motion(operation.subtasks)}  # R308: not docked
     for index, subtask in enumerate(operation.subtasks):
         before = dict(held)
         if subtask.action is not None:
@@ -806,10 +425,10 @@ def collect(
                     action=True,
                 )
             )
-            if moved or not isinstance(subtask.action, DockAction):  # else R308: no dock
-                _act(analysis, index, subtask.action, held, docked)
+            if index not in stanceless:
+                found = act(load, analysis.names, index, subtask.action, held, docked)
+                analysis.diagnostics.extend(found)
             continue
-        moved = True
         counter = [0]
         fixed: list[ConstraintEntry] = []
         explicit = set(subtask.fixed)
@@ -828,10 +447,10 @@ def collect(
                 e = analysis.fixed_entry(tip, counter[0], span, held)
                 if e is not None:
                     fixed.append(e)
-        fixed = analysis.merge([], fixed)
+        fixed = merge([], fixed, analysis.diagnostics)
         path = analysis.items(index, "path", subtask.path, "path", counter, held)
         complete &= len(path) == len(subtask.path)
-        merged_path = analysis.merge(fixed, path)
+        merged_path = merge(fixed, path, analysis.diagnostics)
         goal_entries: list[ConstraintEntry] = []
         waypoint_goals: list[WaypointGoal] = []
         goal = subtask.goal
@@ -839,14 +458,14 @@ def collect(
         if isinstance(goal, tuple):
             goal_entries = analysis.items(index, "goal", goal, "goal", counter, held)
             complete &= len(goal_entries) == len(goal)
-            stack = analysis.merge(merged_path, goal_entries)
+            stack = merge(merged_path, goal_entries, analysis.diagnostics)
             stacks.append(stack)
             goal_entries = stack[len(merged_path) :]
         elif isinstance(goal, WaypointsGoal):
             expanded = analysis.waypoints(index, goal, counter, held)
             complete &= bool(expanded) and all(e is not None for _, e, _, _ in expanded)
             for k, e, contact, allow in expanded:
-                stack = analysis.merge(merged_path, [e] if e is not None else [])
+                stack = merge(merged_path, [e] if e is not None else [], analysis.diagnostics)
                 stacks.append(stack)
                 waypoint_goals.append(
                     WaypointGoal(k, tuple(stack[len(merged_path) :]), contact, allow)
@@ -876,55 +495,3 @@ def collect(
         )
     unique = list(dict.fromkeys(analysis.diagnostics))
     return result, sorted(unique)
-
-
-def _act(
-    analysis: _Analysis,
-    index: int,
-    action: object,
-    held: dict[str, str],
-    docked: dict[str, int],
-) -> None:
-    """Applies an action to the sequencing state, reporting impossible ones."""
-    names = analysis.names
-    if isinstance(action, GraspAction):
-        if action.object not in names.objects:
-            return
-        if action.object in held:
-            analysis.report(
-                GRASP_HELD,
-                Severity.ERROR,
-                f"object `{action.object}` is already held by `{held[action.object]}`",
-                analysis.span(("subtasks", index, "action", "object")),
-                f"release `{action.object}` first, or drop this grasp",
-            )
-            return
-        link = names.link_of(action.grasp, held)
-        if link is not None:
-            held[action.object] = link
-    elif isinstance(action, ReleaseAction):
-        if action.release not in names.objects:
-            return
-        if action.release not in held:
-            holding = ", ".join(f"`{o}`" for o in sorted(held)) or "nothing"
-            analysis.report(
-                RELEASE_NOT_HELD,
-                Severity.ERROR,
-                f"object `{action.release}` is released but not held",
-                analysis.span(("subtasks", index, "action", "release")),
-                f"held at this point: {holding}; grasp it first "
-                f"(`action: {{grasp: LINK, object: {action.release}}}`)",
-            )
-            return
-        del held[action.release]
-    elif isinstance(action, DockAction):
-        effector = resolve_effector(analysis.robot, action.dock)
-        if effector is not None and effector[1].gripper:
-            docked[effector[1].tip] = index
-    elif isinstance(action, GripperAction) and action.command == "open":
-        effector = resolve_effector(analysis.robot, action.gripper)
-        if effector is not None:
-            docked.pop(effector[1].tip, None)
-        opened = {action.gripper, *(() if effector is None else (effector[1].tip,))}
-        for obj in [o for o, link in held.items() if link in opened]:
-            del held[obj]  # an opening hand lets go of what it held, as the robot does

@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass
 from typing import Literal
 
-from r2op.language.models import BoxVolume, CylinderVolume, PositionVolume, SphereVolume
+from r2op.language.models import BoxVolume, CylinderVolume, SphereVolume, Volume
 
 _EPS = 1e-12
 
@@ -28,7 +28,7 @@ class Solid:
     half: Vec  # box: half edges; sphere: (r, r, r); cylinder: (r, r, half length)
 
 
-def solid(volume: PositionVolume) -> Solid | None:
+def solid(volume: Volume) -> Solid | None:
     """The solid of a position volume, or None for a mesh."""
     if isinstance(volume, BoxVolume):
         x, y, z = volume.box
@@ -42,7 +42,7 @@ def solid(volume: PositionVolume) -> Solid | None:
     return None
 
 
-def bounding_radius(volume: PositionVolume) -> float | None:
+def bounding_radius(volume: Volume) -> float | None:
     """The largest distance of a point of the volume from its centre [m]; None for a mesh."""
     s = solid(volume)
     if s is None:
@@ -105,7 +105,7 @@ def disjoint(first: Solid, second: Solid, d: Vec) -> bool:
     return math.sqrt(sum(x * x for x in d)) > a[0] + b[0] + _EPS
 
 
-def point_outside(volume: PositionVolume, point: Vec) -> float | None:
+def point_outside(volume: Volume, point: Vec) -> float | None:
     """How far ``point`` (from the volume's centre, in its axes) lies outside it [m].
 
     Zero when inside; None for a mesh.

@@ -3,10 +3,11 @@ constraint analysis of :mod:`r2op.analysis.stacks` (computed once, on first use)
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
 
+from r2op.analysis.entries import SubtaskConstraints
 from r2op.analysis.geometry import (
     IDENTITY,
     ForwardKinematics,
@@ -15,24 +16,17 @@ from r2op.analysis.geometry import (
     inverse,
     pose_transform,
 )
-from r2op.analysis.stacks import SubtaskConstraints, collect
+from r2op.analysis.stacks import collect
 from r2op.diagnostics import Diagnostic, Severity, Span
 from r2op.errors import did_you_mean
 from r2op.language.load import LoadResult
 from r2op.language.models import Constraint, Operation, SceneObject
 from r2op.language.source import PathElement
 from r2op.robot.folder import RobotFolder
+from r2op.robot.graph import WORLD
 from r2op.robot.urdf import UrdfJoint
 
-__all__ = ["WORLD", "ConstraintUse", "Context", "suggestion"]
-
-WORLD = "world"
-
-
-def suggestion(name: str, candidates: Iterable[str]) -> str | None:
-    """``did you mean `x`?`` for the closest candidate, or None."""
-    close = did_you_mean(name, candidates, n=1)
-    return f"did you mean `{close[0]}`?" if close else None
+__all__ = ["ConstraintUse", "Context"]
 
 
 @dataclass(frozen=True)
@@ -134,7 +128,7 @@ class Context:
         head = name.partition("/")[0]
         if head in self.objects or head in self.robot_prefixes or head == WORLD:
             return False
-        return not did_you_mean(head, self.objects, n=1)  # a typo of a known object is not
+        return did_you_mean(head, self.objects) is None  # a typo of a known object is not
 
     def object_of(self, name: str) -> str | None:
         """The object a frame name is, or is a frame of, if it is known."""

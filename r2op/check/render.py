@@ -17,6 +17,7 @@ import sys
 from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING, Any, Final, Literal, TextIO
 
+from r2op import codes
 from r2op.diagnostics import Diagnostic, Severity
 
 if TYPE_CHECKING:
@@ -35,9 +36,10 @@ _TAB = "\u2192"  # a tab in a quoted source line, shown as → so that the caret
 
 
 def _names() -> dict[str, str]:
-    from r2op.check.rules import INTERNAL, RULES
+    from r2op.check.rules import RULES
 
-    return {**{r.code: r.name for r in RULES}, INTERNAL: "internal-error"}
+    internal = codes.INTERNAL_ERROR
+    return {**{r.code: r.name for r in RULES}, internal: codes.NAMES[internal]}
 
 
 def _where(report: ValidationReport, d: Diagnostic) -> str:

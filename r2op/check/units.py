@@ -20,6 +20,7 @@ import math
 from collections.abc import Iterator
 from dataclasses import dataclass
 
+from r2op import codes
 from r2op.diagnostics import Diagnostic, Severity, Span
 from r2op.language.source import (
     LocatedMapping,
@@ -30,18 +31,11 @@ from r2op.language.source import (
 )
 
 __all__ = [
-    "BELOW_RESOLUTION",
-    "LARGE_ANGLE",
-    "LARGE_TOLERANCE",
     "RESOLUTION",
     "below_resolution",
     "large_angles",
     "large_tolerances",
 ]
-
-LARGE_TOLERANCE = "R601"
-LARGE_ANGLE = "R602"
-BELOW_RESOLUTION = "R603"
 
 RESOLUTION = 1e-6
 """Smallest tolerance or volume size [m or rad] that means something: the projection counts a
@@ -153,7 +147,7 @@ def large_tolerances(*trees: SourceTree | None) -> Iterator[Diagnostic]:
             freedom = "nearly free" if x < math.pi else "free"
             if fixed:
                 yield Diagnostic(
-                    LARGE_TOLERANCE,
+                    codes.TOLERANCE_IN_DEGREES,
                     Severity.WARNING,
                     f"a fixed-link tolerance of {amount} leaves fixed links {freedom} to "
                     f"turn: did you mean {math.radians(x):.4g} rad ({_show(x)}°)?",
@@ -164,7 +158,7 @@ def large_tolerances(*trees: SourceTree | None) -> Iterator[Diagnostic]:
                 continue
             many = isinstance(v.value, LocatedSequence) and len(slips) > 1
             yield Diagnostic(
-                LARGE_TOLERANCE,
+                codes.TOLERANCE_IN_DEGREES,
                 Severity.WARNING,
                 f"{amount} about {_axes(v.value, slips)} leaves {'those axes' if many else 'it'}"
                 f" {freedom}: did you mean `tolerance_deg`?",
@@ -189,7 +183,7 @@ def large_angles(*trees: SourceTree | None) -> Iterator[Diagnostic]:
             x = numbers[slips[0]][0]
             radians = ", ".join(f"{math.radians(y):.4g}" for y, _ in numbers)
             yield Diagnostic(
-                LARGE_ANGLE,
+                codes.RPY_IN_DEGREES,
                 Severity.WARNING,
                 f"rpy {_show(x)} rad is {abs(x) / (2 * math.pi):.1f} turns: did you mean "
                 "`rpy_deg`?",
@@ -212,7 +206,7 @@ def below_resolution(*trees: SourceTree | None) -> Iterator[Diagnostic]:
             for x, span in numbers:
                 if x * scale < RESOLUTION:
                     yield Diagnostic(
-                        BELOW_RESOLUTION,
+                        codes.BELOW_RESOLUTION,
                         Severity.WARNING,
                         f"{what} of {_show(x)}{unit} is below what the projection resolves "
                         f"({RESOLUTION:g})",

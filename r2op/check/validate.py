@@ -18,15 +18,14 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from r2op.analysis.stacks import SubtaskConstraints
-from r2op.check import units
+from r2op.analysis.entries import SubtaskConstraints
 from r2op.check.context import Context
-from r2op.check.rules import INTERNAL, run_rules
+from r2op.check.rules import RULES, run_rules
 from r2op.check.rules import unknown_robot as _unknown_robot
 from r2op.check.rules.unknown_frame import waypoint_frames
+from r2op.codes import INTERNAL_ERROR, OUTSIDE_FOLDER
 from r2op.diagnostics import Diagnostic, Severity, Span
-from r2op.errors import RobotDescriptionError, RobotNotFound
-from r2op.language.codes import OUTSIDE_FOLDER
+from r2op.errors import RobotDescriptionError, RobotNotFound, did_you_mean
 from r2op.language.load import LoadResult, load_operation
 from r2op.language.paths import referenced
 from r2op.robot.folder import RobotFolder
@@ -134,11 +133,7 @@ def _read_robot(
         result = RobotFolder.read(name, base_dir)
     except RobotNotFound as error:
         listed = ", ".join(f"`{r}`" for r in error.available) or "none found"
-        hint = (
-            f"did you mean `{error.suggestions[0]}`?"
-            if error.suggestions
-            else f"robots on the search path: {listed}"
-        )
+        hint = did_you_mean(error.name, error.available) or f"robots on the search path: {listed}"
         result = Diagnostic(
             _unknown_robot.CODE, Severity.ERROR, f"unknown robot `{name}`", span, hint
         )
@@ -167,8 +162,9 @@ def _validate(
     robot: RobotFolder | None = None
     stacks: tuple[SubtaskConstraints, ...] = ()
     if load.kind == "scene" and load.scene is not None:
-        for check in (units.large_tolerances, units.large_angles, units.below_resolution):
-            diagnostics += check(load.source)
+        for rule in RULES:  # the unit slips: the rules that read only the YAML as written
+            if rule.source_check is not None:
+                diagnostics += rule.source_check(load.source)
         objects = load.scene.objects
         diagnostics += waypoint_frames(load, objects, lambda name: ("objects", name))
     if load.operation is not None:
@@ -185,7 +181,7 @@ def _validate(
 def _internal(path: Path, error: Exception) -> ValidationReport:
     where = traceback.extract_tb(error.__traceback__)[-1]
     diagnostic = Diagnostic(
-        INTERNAL,
+        INTERNAL_ERROR,
         Severity.ERROR,
         f"internal error while validating: {type(error).__name__}: {error}",
         Span.point(str(path), 1, 1),

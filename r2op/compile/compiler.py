@@ -19,19 +19,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
+from r2op import codes
+from r2op.analysis.entries import ConstraintEntry, SubtaskConstraints, WaypointGoal
 from r2op.analysis.root import RootChoice
+from r2op.analysis.sequencing import resolve_effector
 from r2op.analysis.sort import ConstraintOrder, frame_graph, sort_constraints
-from r2op.analysis.stacks import (
-    UNGROUNDED,
-    ConstraintEntry,
-    SubtaskConstraints,
-    WaypointGoal,
-    resolve_effector,
-)
 from r2op.check.validate import ValidationReport, validate_file
 from r2op.diagnostics import Diagnostic, Severity, Span
-from r2op.language import codes
 from r2op.language.models import (
+    Action,
     DockAction,
     GraspAction,
     JointsGoal,
@@ -47,7 +43,6 @@ from r2op.robot.graph import KinematicGraph
 
 __all__ = [
     "CAPTURED",
-    "UNGROUNDED",
     "CompileResult",
     "CompiledOperation",
     "CompiledSubtask",
@@ -120,7 +115,7 @@ class CompiledSubtask:
         acm: every ACM change in force during this subtask, in the order applied.
         attached: held object → the link holding it.
         workspace: centre frame and size [m] of the planning workspace, if set.
-        planner: the planner options (defaults overridden by the subtask's).
+        planner: the planner options: ``defaults.planner`` overridden by the subtask's.
         action: the action, as written (``None`` for a motion).
         span: where the subtask is written.
     """
@@ -137,8 +132,8 @@ class CompiledSubtask:
     acm: tuple[AcmRule, ...]
     attached: Mapping[str, str]
     workspace: tuple[str, tuple[float, float, float]] | None
-    planner: Mapping[str, Any]
-    action: Mapping[str, Any] | None
+    planner: PlannerOptions
+    action: Action | None
     span: Span | None
 
 
@@ -192,7 +187,7 @@ def compile_report(report: ValidationReport) -> CompileResult:
     """Compile an operation the validator has read and analysed.
 
     Nothing is compiled when the report has errors. Every static problem is the
-    validator's (a motion that nothing holds is its ``R208``, :data:`UNGROUNDED`): an
+    validator's (a motion that nothing holds is its ``R208``, :data:`r2op.codes.UNGROUNDED`): an
     operation that validates compiles.
     """
     load, robot = report.load, report.robot
@@ -255,8 +250,8 @@ def _compile_action(
         acm=acm,
         attached=dict(stacks.attachments),
         workspace=_workspace(operation),
-        planner=_planner(operation.defaults.planner, subtask.planner),
-        action=subtask.action.model_dump(mode="json", exclude_none=True),
+        planner=_planner(operation, subtask),
+        action=subtask.action,
         span=span,
     )
 
@@ -304,7 +299,7 @@ def _compile_motion(
         acm=acm,
         attached=attached,
         workspace=_workspace(operation),
-        planner=_planner(operation.defaults.planner, subtask.planner),
+        planner=_planner(operation, subtask),
         action=None,
         span=span,
     )
@@ -336,11 +331,9 @@ def _workspace(operation: Operation) -> tuple[str, tuple[float, float, float]] |
     return workspace.center, tuple(workspace.size)  # type: ignore[return-value]
 
 
-def _planner(defaults: PlannerOptions, override: PlannerOptions | None) -> dict[str, Any]:
-    options = defaults.model_dump(exclude_none=True)
-    if override is not None:
-        options.update(override.model_dump(exclude_none=True))
-    return options
+def _planner(operation: Operation, subtask: Subtask) -> PlannerOptions:
+    defaults = operation.defaults.planner
+    return defaults if subtask.planner is None else subtask.planner.over(defaults)
 
 
 # --- the ACM ----------------------------------------------------------------------------------
@@ -457,9 +450,9 @@ def _subtask_data(s: CompiledSubtask) -> dict[str, Any]:
             data["joint_goal"] = dict(sorted(s.joint_goal.items()))
         if s.pose_goal is not None:
             data["pose_goal"] = s.pose_goal
-        data["planner"] = dict(sorted(s.planner.items()))
+        data["planner"] = dict(sorted(s.planner.model_dump(exclude_none=True).items()))
     if s.action is not None:
-        data["action"] = dict(s.action)
+        data["action"] = s.action.model_dump(mode="json", exclude_none=True)
     data["attached"] = dict(sorted(s.attached.items()))
     data["acm"] = [list(rule) for rule in s.acm]
     if s.workspace is not None:

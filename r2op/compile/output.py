@@ -158,7 +158,8 @@ def _stack_table(title: str, stack: tuple[StackEntry, ...]) -> Table:
 def _subtask_view(s: CompiledSubtask) -> RenderableType:
     head = Text.assemble((f"{s.index + 1}. {s.name}", "bold"), f"  [{s.kind}]")
     if s.root is None:
-        return Group(head, Text(f"   action: {s.action}"))
+        action = None if s.action is None else s.action.model_dump(mode="json", exclude_none=True)
+        return Group(head, Text(f"   action: {action}"))
     root = s.root
     moving = f"{len(root.joints)} joints" + (" + floating base" if root.floating_base else "")
     info = Text(f"   root {root.root} ({root.reason}); moves {moving}")

@@ -13,8 +13,8 @@ import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 
+from r2op import codes
 from r2op.diagnostics import Diagnostic, Severity, Span
-from r2op.importers import codes
 from r2op.language.source import (
     LocatedEntry,
     LocatedMapping,

@@ -42,10 +42,10 @@ import numpy.typing as npt
 import pinocchio as pin
 
 import r2op
+from r2op import codes
 from r2op.analysis.root import RootChoice, choose_root
 from r2op.diagnostics import Diagnostic, Severity, Span
 from r2op.errors import did_you_mean
-from r2op.importers import codes
 from r2op.importers.anchor import Anchor, anchor_for
 from r2op.importers.bounds import (
     Bound,
@@ -60,6 +60,7 @@ from r2op.importers.emit import operation_yaml
 from r2op.importers.fields import MalformedError, Reader, Record, dotted
 from r2op.language.source import SourceTree, parse_yaml
 from r2op.robot.collision import CollisionWorld
+from r2op.robot.graph import WORLD
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import Robot
 
@@ -69,7 +70,6 @@ if TYPE_CHECKING:
 __all__ = ["ImportResult", "import_request", "import_text"]
 
 FloatArray = npt.NDArray[np.float64]
-WORLD: Final = "world"
 WORLD_NAMES: Final = frozenset({"", "world", "/world"})
 """Frame ids of MoveIt's planning frame (robowflex writes ``world`` when none is given)."""
 SUBTASK: Final = "motion"
@@ -253,7 +253,7 @@ def _round_down(value: float) -> float:
 
 
 @dataclass
-class _Motion:
+class _TranslatedMotion:
     """The translated parts of the request's motion."""
 
     path: list[Bound] = field(default_factory=list)
@@ -292,7 +292,7 @@ class _Translation:
         q = self.model.configuration(joints, pin.SE3(base))
         kin = Kinematics(self.model)
         kin.update(q)
-        motion = _Motion()
+        motion = _TranslatedMotion()
         goals = root.records("goal_constraints")
         if not goals:
             span = root.key_span("goal_constraints")
@@ -507,12 +507,11 @@ class _Translation:
 
     def unknown_frame(self, name: str, where: str, span: Span) -> None:
         """Warn that ``name`` (at field ``where``) is no frame of the robot."""
-        close = did_you_mean(name, self.model.frame_names)
         self.warn(
             f"{where}: `{name}` is not a frame of {self.model.name}: the constraint is not "
             "translated",
             span,
-            f"did you mean `{close[0]}`?" if close else None,
+            did_you_mean(name, self.model.frame_names),
             code=codes.UNKNOWN_NAME,
         )
 
@@ -699,12 +698,11 @@ class _Translation:
             )
             return {}
         if name not in self.moving:
-            close = did_you_mean(name, self.model.joint_names)
             self.warn(
                 f"{rec.where('joint_name')}: `{name}` is not a moving joint of "
                 f"{self.model.name}: the constraint is not translated",
                 rec.key_span("joint_name"),
-                f"did you mean `{close[0]}`?" if close else None,
+                did_you_mean(name, self.model.joint_names),
                 code=codes.UNKNOWN_NAME,
             )
             return {}
@@ -873,18 +871,17 @@ class _Translation:
                     return _Group(name, candidate, groups[candidate], floats, span)
             joined = tuple(j for j in self.model.joint_names if j in joints)
             return _Group(name, " + ".join(sorted(matched)), joined, floats, span)
-        close = did_you_mean(name, groups)
         self.warn(
             f"group_name: `{name}` is no group of {self.model.name} (groups: "
             f"{', '.join(groups)}): r2op chooses the moving joints from the constraints",
             span,
-            f"did you mean `{close[0]}`?" if close else None,
-            code=codes.GROUP,
+            did_you_mean(name, groups),
+            code=codes.GROUP_MISMATCH,
         )
         return None
 
     def check_motion(
-        self, motion: _Motion, fixed: Sequence[str], group: _Group | None, root: Record
+        self, motion: _TranslatedMotion, fixed: Sequence[str], group: _Group | None, root: Record
     ) -> RootChoice:
         """The root and moving joints r2op will choose, checked against the group."""
         graph = self.folder.graph
@@ -911,7 +908,7 @@ class _Translation:
                 "the start): r2op cannot root this motion",
                 span,
                 "hold the stance link in the world on the path",
-                code=codes.GROUP,
+                code=codes.GROUP_MISMATCH,
             )
         if group is not None:
             outside = [j for j in choice.joints if j not in group.joints]
@@ -920,14 +917,14 @@ class _Translation:
                     f"group_name: r2op moves {len(outside)} joints outside group "
                     f"`{group.request}` ({_few(outside)}), which MoveIt holds still",
                     span,
-                    code=codes.GROUP,
+                    code=codes.GROUP_MISMATCH,
                 )
             if choice.floating_base and not group.floating_base:
                 self.warn(
                     f"group_name: r2op moves the floating base, which group `{group.request}` "
                     "does not",
                     span,
-                    code=codes.GROUP,
+                    code=codes.GROUP_MISMATCH,
                 )
         return choice
 
@@ -938,7 +935,7 @@ class _Translation:
         file: str,
         joints: dict[str, float],
         base: FloatArray,
-        motion: _Motion,
+        motion: _TranslatedMotion,
         fixed: list[str],
         tolerance: tuple[float, float] | None,
         planner: dict[str, Any],

@@ -7,15 +7,15 @@ Diagnostic, and the source trees that map any model path back to a file, line an
 
 from r2op.language.load import LoadResult, load_operation, load_operation_text
 from r2op.language.models import Operation, Scene, SceneObject
-from r2op.language.source import Limits, SourceTree, parse_yaml, read_yaml
+from r2op.language.source import SourceTree, YamlLimits, parse_yaml, read_yaml
 
 __all__ = [
-    "Limits",
     "LoadResult",
     "Operation",
     "Scene",
     "SceneObject",
     "SourceTree",
+    "YamlLimits",
     "load_operation",
     "load_operation_text",
     "parse_yaml",

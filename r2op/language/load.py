@@ -15,13 +15,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Final, Literal
 
+from r2op import codes
 from r2op.diagnostics import Diagnostic, Severity, Span, has_errors
-from r2op.language import codes
 from r2op.language.mesh_files import problem as mesh_problem
 from r2op.language.models import MeshShape, Operation, Scene, SceneObject
 from r2op.language.paths import Refusal, referenced
 from r2op.language.source import (
-    Limits,
     LocatedMapping,
     LocatedNode,
     LocatedScalar,
@@ -29,6 +28,7 @@ from r2op.language.source import (
     ParseResult,
     PathElement,
     SourceTree,
+    YamlLimits,
     parse_yaml,
     read_yaml,
 )
@@ -133,7 +133,7 @@ def load_operation(
     path: Path,
     *,
     allow_outside: bool = False,
-    limits: Limits | None = None,
+    limits: YamlLimits | None = None,
     scenes: bool = False,
 ) -> LoadResult:
     """Loads and validates an operation file, and its scene file if it names one.
@@ -155,9 +155,9 @@ def load_operation(
     return _load(parsed, path.parent, allow_outside=allow_outside, limits=limits)
 
 
-def _read_stdin(limits: Limits | None) -> ParseResult:
+def _read_stdin(limits: YamlLimits | None) -> ParseResult:
     """Standard input, read to its end (at most one byte past the size limit), parsed."""
-    limit = (limits or Limits()).max_bytes
+    limit = (limits or YamlLimits()).max_bytes
     try:
         stream = getattr(sys.stdin, "buffer", None)
         if stream is None:
@@ -181,7 +181,7 @@ def load_operation_text(
     *,
     base_dir: Path | None = None,
     allow_outside: bool = False,
-    limits: Limits | None = None,
+    limits: YamlLimits | None = None,
 ) -> LoadResult:
     """Loads and validates an operation given as text.
 
@@ -198,7 +198,7 @@ def load_operation_text(
 
 
 def _load(
-    parsed: ParseResult, folder: Path, *, allow_outside: bool, limits: Limits | None
+    parsed: ParseResult, folder: Path, *, allow_outside: bool, limits: YamlLimits | None
 ) -> LoadResult:
     diagnostics = list(parsed.diagnostics)
     tree = parsed.tree
@@ -229,7 +229,7 @@ def _load(
 
 
 def _load_scene_file(
-    node: LocatedScalar, folder: Path, *, allow_outside: bool, limits: Limits | None
+    node: LocatedScalar, folder: Path, *, allow_outside: bool, limits: YamlLimits | None
 ) -> tuple[SourceTree | None, Scene | None, list[Diagnostic]]:
     name = str(node.value)
 

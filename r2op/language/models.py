@@ -42,6 +42,7 @@ from r2op.language.types import (
     Size3,
     Vec3,
 )
+from r2op.robot.graph import WORLD
 
 __all__ = [
     "AcmChange",
@@ -70,7 +71,6 @@ __all__ = [
     "PlannerOptions",
     "Pose",
     "PoseGoal",
-    "PositionVolume",
     "ReleaseAction",
     "Scene",
     "SceneObject",
@@ -80,6 +80,7 @@ __all__ = [
     "Start",
     "Subtask",
     "Target",
+    "Volume",
     "Waypoint",
     "WaypointSet",
     "WaypointsGoal",
@@ -269,7 +270,7 @@ _VOLUMES: dict[str, type[BaseModel]] = {
     "cylinder": CylinderVolume,
     "mesh": MeshVolume,
 }
-PositionVolume: TypeAlias = Annotated[
+Volume: TypeAlias = Annotated[
     Annotated[BoxVolume, Tag("box")]
     | Annotated[SphereVolume, Tag("sphere")]
     | Annotated[CylinderVolume, Tag("cylinder")]
@@ -346,12 +347,12 @@ class Constraint(Model):
 
     frame: FrameName = Field(description="The constrained frame (j): a robot link or frame.")
     relative_to: FrameName = Field(
-        default="world",
+        default=WORLD,
         description="The base frame (i): `world`, a robot frame, an object or an object "
         "frame such as `ctb/strap_front`.",
     )
     target: Target = _target()
-    position: PositionVolume | None = _position()
+    position: Volume | None = _position()
     orientation: OrientationTolerance | None = _orientation()
 
 
@@ -380,7 +381,7 @@ class Waypoint(Model):
         "else (`ctb/strap_front`); omitted = the object's origin.",
     )
     target: Target = _target()
-    position: PositionVolume | None = _position()
+    position: Volume | None = _position()
     orientation: OrientationTolerance | None = _orientation()
     contact: StrictBool = Field(
         default=False,
@@ -484,6 +485,12 @@ class SceneObject(Model):
         description="Waypoint sets (affordance templates), used as `goal: {waypoints: "
         "object/set}`.",
     )
+
+    @property
+    def movable(self) -> bool:
+        """Whether the robot can move it (a bag): it has waypoint sets. An object without
+        them is fixed (a handrail), and can hold the robot."""
+        return bool(self.waypoints)
 
 
 class Scene(Model):

@@ -14,7 +14,7 @@ import stat
 from dataclasses import dataclass
 from pathlib import Path
 
-from r2op.language import codes
+from r2op import codes
 
 
 @dataclass(frozen=True)

@@ -24,11 +24,10 @@ from typing import Any, Final, Protocol, TypeAlias
 
 import yaml
 
+from r2op import codes
 from r2op.diagnostics import Diagnostic, Severity, Span
-from r2op.language import codes
 
 __all__ = [
-    "Limits",
     "LocatedEntry",
     "LocatedMapping",
     "LocatedNode",
@@ -38,6 +37,7 @@ __all__ = [
     "PathElement",
     "ScalarValue",
     "SourceTree",
+    "YamlLimits",
     "node_data",
     "parse_yaml",
     "read_yaml",
@@ -71,7 +71,7 @@ _NOT_PRINTABLE = re.compile(
 
 
 @dataclass(frozen=True, slots=True)
-class Limits:
+class YamlLimits:
     """Bounds on what a document may expand to.
 
     Attributes:
@@ -247,7 +247,7 @@ class _Composer:
     """Builds located nodes from parser events, enforcing the limits as it goes."""
 
     file: str
-    limits: Limits
+    limits: YamlLimits
     diagnostics: list[Diagnostic] = field(default_factory=list)
     anchors: dict[str, LocatedNode | None] = field(default_factory=dict)
     weights: dict[int, tuple[int, int]] = field(default_factory=dict)
@@ -590,7 +590,7 @@ def _tab_at(text: str, line: int, column: int) -> int | None:
     return indent.index("\t") if "\t" in indent and column <= len(indent) else None
 
 
-def parse_yaml(data: str | bytes, file: str, *, limits: Limits | None = None) -> ParseResult:
+def parse_yaml(data: str | bytes, file: str, *, limits: YamlLimits | None = None) -> ParseResult:
     """Parses one YAML document whose top level must be a mapping.
 
     Args:
@@ -602,7 +602,7 @@ def parse_yaml(data: str | bytes, file: str, *, limits: Limits | None = None) ->
         The located tree (None when the document is unusable) and the diagnostics found. Never
         raises for any input.
     """
-    limits = limits or Limits()
+    limits = limits or YamlLimits()
     if len(data) > limits.max_bytes:
         return ParseResult(
             None,
@@ -653,7 +653,9 @@ def parse_yaml(data: str | bytes, file: str, *, limits: Limits | None = None) ->
     return ParseResult(SourceTree(file, text, root), tuple(diagnostics))
 
 
-def read_yaml(path: Path, *, file: str | None = None, limits: Limits | None = None) -> ParseResult:
+def read_yaml(
+    path: Path, *, file: str | None = None, limits: YamlLimits | None = None
+) -> ParseResult:
     """Reads and parses a YAML file; an unreadable file is a diagnostic (F001).
 
     Args:
@@ -662,7 +664,7 @@ def read_yaml(path: Path, *, file: str | None = None, limits: Limits | None = No
         limits: Bounds on size and nesting; the defaults when None.
     """
     name = str(path) if file is None else file
-    limits = limits or Limits()
+    limits = limits or YamlLimits()
     try:
         with path.open("rb") as stream:
             data = stream.read(limits.max_bytes + 1)

@@ -9,7 +9,6 @@ unknown key can be answered with "did you mean".
 
 from __future__ import annotations
 
-import difflib
 import types
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -18,8 +17,9 @@ from typing import Annotated, Any, Literal, TypeVar, Union, get_args, get_origin
 from pydantic import BaseModel, Tag, ValidationError
 from pydantic_core import ErrorDetails
 
+from r2op import codes
 from r2op.diagnostics import Diagnostic, Severity
-from r2op.language import codes
+from r2op.errors import did_you_mean
 from r2op.language.source import PathElement, SourceTree, node_data
 from r2op.language.types import PATTERN_DESCRIPTIONS
 
@@ -201,11 +201,6 @@ def _describe(value: Any) -> str:
     return type(value).__name__
 
 
-def _did_you_mean(word: str, choices: Sequence[str]) -> str | None:
-    close = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
-    return f"did you mean `{close[0]}`?" if close else None
-
-
 def _literal_values(tp: Any) -> list[str]:
     if get_origin(tp) is Literal:
         return [str(v) for v in get_args(tp)]
@@ -221,7 +216,7 @@ def _describe_error(error: ErrorDetails, place: ModelPlace) -> tuple[str, str, s
     last = loc[-1] if loc else None
     if kind == "extra_forbidden":
         names = list(place.owner.model_fields) if place.owner is not None else []
-        hint = _did_you_mean(str(last), names)
+        hint = did_you_mean(str(last), names)
         if hint is None and names:
             hint = "allowed here: " + ", ".join(f"`{n}`" for n in names)
         return codes.UNKNOWN_KEY, f"unknown key `{last}`", hint
@@ -243,7 +238,7 @@ def _describe_error(error: ErrorDetails, place: ModelPlace) -> tuple[str, str, s
         hint = None
         if isinstance(value, dict):
             for key in value:
-                hint = _did_you_mean(str(key), forms) or hint
+                hint = did_you_mean(str(key), forms) or hint
         return codes.UNKNOWN_FORM, error["msg"], hint
     if kind == "invalid_key":
         return codes.WRONG_TYPE, f"a key must be a string, got {_describe(value)}", None
@@ -269,7 +264,7 @@ def _describe_error(error: ErrorDetails, place: ModelPlace) -> tuple[str, str, s
         )
     if kind == "literal_error":
         choices = _literal_values(place.leaf)
-        hint = _did_you_mean(str(value), choices) if isinstance(value, str) else None
+        hint = did_you_mean(str(value), choices) if isinstance(value, str) else None
         return codes.INVALID_VALUE, f"expected {ctx.get('expected')}, got {_describe(value)}", hint
     if kind == "string_pattern_mismatch":
         pattern = str(ctx.get("pattern"))

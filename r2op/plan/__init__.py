@@ -3,7 +3,7 @@
 ``constraints`` defines pose constraints c(i, j) with their residuals, task errors and exact
 Jacobians; ``projection`` moves configurations onto a stack by hierarchical damped-least-squares
 IK with relative constraints added incrementally. Both import pinocchio. The planner
-(:func:`plan`, :class:`PlanningProblem`, :class:`PlannerOptions`, :class:`PlanResult`) is
+(:func:`plan`, :class:`PlanningProblem`, :class:`PlanningOptions`, :class:`PlanResult`) is
 loaded lazily on first use, so importing this package does not import OMPL.
 """
 
@@ -24,9 +24,9 @@ from r2op.plan.projection import (
 )
 
 if TYPE_CHECKING:
-    from r2op.plan.planner import PlannerOptions, PlanningProblem, PlanResult, PlanStats, plan
+    from r2op.plan.planner import PlanningOptions, PlanningProblem, PlanResult, PlanStats, plan
 
-_LAZY = {"PlannerOptions", "PlanningProblem", "PlanResult", "PlanStats", "plan"}
+_LAZY = {"PlanningOptions", "PlanningProblem", "PlanResult", "PlanStats", "plan"}
 
 
 def __getattr__(name: str) -> Any:
@@ -43,7 +43,7 @@ __all__ = [
     "FrameRef",
     "PlanResult",
     "PlanStats",
-    "PlannerOptions",
+    "PlanningOptions",
     "PlanningProblem",
     "PoseConstraint",
     "PositionVolume",

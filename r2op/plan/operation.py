@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -25,11 +25,12 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 
-from r2op.analysis.stacks import resolve_effector
+from r2op.analysis.sequencing import resolve_effector
 from r2op.compile.compiler import CompiledOperation, CompiledSubtask, StackEntry
 from r2op.language.load import LoadResult
+from r2op.language.models import DockAction, GraspAction, GripperAction, ReleaseAction
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
-from r2op.plan.planner import PlannerOptions, PlanningProblem, PlanResult, plan
+from r2op.plan.planner import PlanningOptions, PlanningProblem, PlanResult, plan
 from r2op.plan.resolve import resolve_stack
 from r2op.robot.acm import AllowedCollisionMatrix
 from r2op.robot.collision import CollisionWorld
@@ -165,7 +166,7 @@ class SubtaskPlanner:
 
     compiled: CompiledOperation
     robot: Robot
-    options: PlannerOptions = field(default_factory=PlannerOptions)
+    options: PlanningOptions = field(default_factory=PlanningOptions)
     seed: int | None = None
 
     def __post_init__(self) -> None:
@@ -212,26 +213,27 @@ class SubtaskPlanner:
     def apply(self, subtask: CompiledSubtask, state: WorldState, q: FloatArray) -> WorldState:
         """The world after ``subtask`` ended with the robot at ``q`` (grasps and releases)."""
         state = state.with_q(q)
-        action = subtask.action or {}
         self.kin.update(state.q)
-        if "grasp" in action:
-            return state.grasp(str(action["object"]), str(action["grasp"]), self.kin)
-        if "release" in action:
-            return state.release(str(action["release"]), self.kin)
-        if action.get("command") == "open":  # an opening hand lets go of what it held
-            effector = resolve_effector(self.robot.folder, str(action["gripper"]))
-            opened = {str(action["gripper"]), *(() if effector is None else (effector[1].tip,))}
-            for name in [n for n, held in state.held.items() if held.link in opened]:
-                state = state.release(name, self.kin)
+        match subtask.action:
+            case GraspAction(grasp=link, object=obj):
+                return state.grasp(obj, link, self.kin)
+            case ReleaseAction(release=obj):
+                return state.release(obj, self.kin)
+            case GripperAction(gripper=gripper, command="open"):  # it lets go of what it held
+                effector = resolve_effector(self.robot.folder, gripper)
+                opened = {gripper, *(() if effector is None else (effector[1].tip,))}
+                for name in [n for n, held in state.held.items() if held.link in opened]:
+                    state = state.release(name, self.kin)
         return state
 
-    def _options(self, subtask: CompiledSubtask) -> PlannerOptions:
-        chosen = dict(subtask.planner)
-        seed = self.seed if self.seed is not None else int(chosen.get("seed", self.options.seed))
+    def _options(self, subtask: CompiledSubtask) -> PlanningOptions:
+        chosen = subtask.planner
+        seed = self.seed if self.seed is not None else chosen.seed
+        time_limit = chosen.time_limit
         return replace(
             self.options,
-            time_limit=float(chosen.get("time_limit", self.options.time_limit)),
-            seed=seed + subtask.index,
+            time_limit=self.options.time_limit if time_limit is None else float(time_limit),
+            seed=(self.options.seed if seed is None else seed) + subtask.index,
         )
 
     def collision_world(
@@ -335,7 +337,7 @@ class SubtaskPlanner:
 
     @staticmethod
     def _attempts(
-        subtask: CompiledSubtask, problem: PlanningProblem, options: PlannerOptions
+        subtask: CompiledSubtask, problem: PlanningProblem, options: PlanningOptions
     ) -> PlanResult:
         """Plan up to ``planner.attempts`` times (default :data:`DEFAULT_ATTEMPTS`), each
         with another seed and an equal share of the time limit.
@@ -344,7 +346,7 @@ class SubtaskPlanner:
         with new goals than continued: on seed 19 of the CTB grab-side-strap one 10 s search
         found no path where a second seed found one in 2.4 s.
         """
-        attempts = max(1, int(subtask.planner.get("attempts", DEFAULT_ATTEMPTS)))
+        attempts = subtask.planner.attempts or DEFAULT_ATTEMPTS
         share = replace(options, time_limit=options.time_limit / attempts)
         result = plan(problem, share)
         attempt = 1
@@ -358,10 +360,11 @@ class SubtaskPlanner:
     def _plan_action(
         self, subtask: CompiledSubtask, state: WorldState
     ) -> tuple[list[PlanResult], str | None]:
-        action = subtask.action or {}
-        if "dock" not in action:
-            return [], None
-        return self._plan_dock(subtask, state, str(action["dock"]), str(action["onto"]))
+        match subtask.action:
+            case DockAction(dock=gripper, onto=onto):
+                return self._plan_dock(subtask, state, gripper, onto)
+            case _:
+                return [], None
 
     def _plan_dock(
         self, subtask: CompiledSubtask, state: WorldState, gripper: str, onto: str
@@ -400,11 +403,13 @@ class SubtaskPlanner:
     def path_source(self, subtask: CompiledSubtask) -> CompiledSubtask | None:
         """The subtask whose path stack holds while ``subtask`` moves: itself for a motion,
         the previous motion for a dock, ``None`` for an action that does not move."""
-        if subtask.kind == "motion":
-            return subtask
-        if "dock" in (subtask.action or {}):
-            return self._previous_motion(subtask.index)
-        return None
+        match subtask.action:
+            case None:
+                return subtask
+            case DockAction():
+                return self._previous_motion(subtask.index)
+            case _:
+                return None
 
     def _previous_motion(self, index: int) -> CompiledSubtask | None:
         for subtask in reversed(self.compiled.subtasks[:index]):
@@ -418,7 +423,7 @@ def plan_operation(
     load: LoadResult,
     robot: Robot,
     *,
-    options: PlannerOptions | None = None,
+    options: PlanningOptions | None = None,
     seed: int | None = None,
     first: str | None = None,
     last: str | None = None,
@@ -439,30 +444,51 @@ def plan_operation(
 
     Planning stops at the first subtask that fails; the rest are ``skipped``.
     """
-    planner = SubtaskPlanner(compiled, robot, options or PlannerOptions(), seed)
+    planner = SubtaskPlanner(compiled, robot, options or PlanningOptions(), seed)
     state = planner.initial_state(load)
     names = [s.name for s in compiled.subtasks]
     begin = names.index(first) if first is not None else 0
     end = names.index(last) if last is not None else len(names) - 1
+    chain = compiled.subtasks[: end + 1]
+
+    def report(subtask: CompiledSubtask, result: SubtaskPlan | None) -> None:
+        if progress is not None and subtask.index >= begin:
+            progress(subtask, result)
+
     plans: list[SubtaskPlan] = []
-    failed = False
-    for subtask in compiled.subtasks[: end + 1]:
-        reported = subtask.index >= begin
-        if failed:
-            plans.append(_skipped(subtask, state.q))
-            continue
-        if progress is not None and reported:
+    planned = 0
+    for result, after in plan_chain(planner, chain, state, report):
+        planned += 1
+        if result.index >= begin or result.outcome == "failed":
+            plans.append(result)
+        state = after
+    plans.extend(_skipped(subtask, state.q) for subtask in chain[planned:])
+    return OperationPlan(compiled.name, tuple(plans))
+
+
+def plan_chain(
+    planner: SubtaskPlanner,
+    subtasks: Iterable[CompiledSubtask],
+    state: WorldState,
+    progress: Callable[[CompiledSubtask, SubtaskPlan | None], None] | None = None,
+) -> Iterator[tuple[SubtaskPlan, WorldState]]:
+    """Plan ``subtasks`` in order from ``state``, each from the previous plan's end with
+    grasps and releases applied; stops after the first that fails.
+
+    Yields each plan with the world the next subtask starts from: after it, or, when it
+    failed, before it. ``progress`` is called before (with ``None``) and after each plan.
+    """
+    for subtask in subtasks:
+        if progress is not None:
             progress(subtask, None)
         result = planner.plan_subtask(subtask, state)
-        if reported or result.outcome == "failed":
-            plans.append(result)
-        if progress is not None and reported:
+        if progress is not None:
             progress(subtask, result)
         if result.outcome == "failed":
-            failed = True
-            continue
+            yield result, state
+            return
         state = planner.apply(subtask, state, result.end)
-    return OperationPlan(compiled.name, tuple(plans))
+        yield result, state
 
 
 def _skipped(subtask: CompiledSubtask, q: FloatArray) -> SubtaskPlan:

@@ -105,7 +105,7 @@ class PlanningProblem:
 
 
 @dataclass(frozen=True)
-class PlannerOptions:
+class PlanningOptions:
     """Options of :func:`plan`.
 
     Attributes:
@@ -262,7 +262,7 @@ class _Subtask:
     """A problem bound to its ambient space and stacks: what every step works with."""
 
     problem: PlanningProblem
-    options: PlannerOptions
+    options: PlanningOptions
     space: AmbientSpace
     rng: np.random.Generator
     began: float
@@ -307,14 +307,14 @@ class _Subtask:
         )
 
 
-def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> PlanResult:
+def plan(problem: PlanningProblem, options: PlanningOptions | None = None) -> PlanResult:
     """Plan one subtask (see the module docstring).
 
     Raises:
         ValueError: for a malformed problem (wrong start size, unknown joints); infeasible
             problems are reported in the result's status instead.
     """
-    options = options or PlannerOptions()
+    options = options or PlanningOptions()
     subtask = _bind(problem, options)
     failure = _check_start(subtask)
     if failure is not None:
@@ -325,7 +325,7 @@ def plan(problem: PlanningProblem, options: PlannerOptions | None = None) -> Pla
     return _search(subtask, goals)
 
 
-def _bind(problem: PlanningProblem, options: PlannerOptions) -> _Subtask:
+def _bind(problem: PlanningProblem, options: PlanningOptions) -> _Subtask:
     robot = problem.robot
     began = time.perf_counter()
     space = AmbientSpace(

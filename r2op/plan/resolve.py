@@ -23,6 +23,7 @@ from r2op.compile.compiler import StackEntry
 from r2op.language import models as spec
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
 from r2op.robot.collision import Mesh
+from r2op.robot.graph import WORLD
 from r2op.robot.kinematics import Kinematics
 from r2op.scene.world import WorldState, pose_matrix
 
@@ -35,7 +36,7 @@ def frame_ref(name: str, state: WorldState, kin: Kinematics) -> FrameRef:
     return FrameRef(link, offset) if link is not None else FrameRef.world(offset)
 
 
-def volume(position: spec.PositionVolume, folder: Path) -> PositionVolume:
+def volume(position: spec.Volume, folder: Path) -> PositionVolume:
     """The planner's position volume of a language volume (mesh files relative to ``folder``)."""
     if isinstance(position, spec.BoxVolume):
         return PositionVolume.of_box(tuple(position.box))  # type: ignore[arg-type]
@@ -63,7 +64,7 @@ def resolve(entry: StackEntry, state: WorldState, kin: Kinematics, folder: Path)
     else:
         target = pose_matrix(e.target)
     return PoseConstraint(
-        name=e.name or f"{e.origin} {e.frame}" + ("" if e.base == "world" else f" in {e.base}"),
+        name=e.name or f"{e.origin} {e.frame}" + ("" if e.base == WORLD else f" in {e.base}"),
         frame=frame,
         base=base,
         target=target,

@@ -16,11 +16,10 @@ import numpy as np
 import numpy.typing as npt
 
 from r2op.errors import R2opError
+from r2op.robot.model import BASE_NQ
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.intp]
-BASE_NQ = 7
-BASE_NV = 6
 
 
 class TrajectoryError(R2opError, ValueError):

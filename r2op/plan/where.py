@@ -3,9 +3,10 @@
 For the first subtask that is the operation's start state (:func:`r2op.scene.world.initial_state`,
 through :meth:`SubtaskPlanner.initial_state`). For a later one it is the state the plan
 reaches before it: the earlier subtasks are planned, each from the previous plan's end, with
-grasps and releases applied, exactly as ``r2op plan`` chains them (:func:`plan_operation`).
-That is the *planned* state; a run starts each subtask from the *measured* one, which the
-drift of the ARGOS gimbal moves by a few millimetres.
+grasps and releases applied, exactly as ``r2op plan`` chains them (both through
+:func:`r2op.plan.operation.plan_chain`). That is the *planned* state; a run starts each
+subtask from the *measured* one, which the drift of the ARGOS gimbal moves by a few
+millimetres.
 
 The robot's key frames are its base (the link carrying the floating joint), its torso, the
 ARGOS frame, every end effector's tip, and the frames the subtask itself names: its fixed
@@ -24,10 +25,11 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from r2op.analysis.stacks import resolve_effector
+from r2op.analysis.sequencing import resolve_effector
 from r2op.compile.compiler import CompiledOperation, CompiledSubtask, StackEntry
 from r2op.language.load import LoadResult
-from r2op.plan.operation import SubtaskPlan, SubtaskPlanner
+from r2op.language.models import DockAction, GraspAction, GripperAction
+from r2op.plan.operation import SubtaskPlan, SubtaskPlanner, plan_chain
 from r2op.robot.model import Robot
 from r2op.scene.world import WorldState
 
@@ -127,12 +129,10 @@ def key_frames(robot: Robot, subtask: CompiledSubtask) -> dict[str, list[str]]:
         add(entry.frame, "fixed" if entry.origin == "fixed" else entry.origin)
         if entry.relative:
             add(entry.base, "reference")
-    action = subtask.action or {}
-    for key in ("dock", "grasp", "gripper"):  # a release names its object, not a link
-        value = action.get(key)
-        if isinstance(value, str):
-            acting = resolve_effector(robot.folder, value)
-            add(acting[1].tip if acting is not None else value, "action")
+    match subtask.action:  # a release names its object, not a link
+        case DockAction(dock=link) | GraspAction(grasp=link) | GripperAction(gripper=link):
+            acting = resolve_effector(robot.folder, link)
+            add(acting[1].tip if acting is not None else link, "action")
     return out
 
 
@@ -159,16 +159,11 @@ def where(
     planner = SubtaskPlanner(compiled, robot, seed=seed)
     state = planner.initial_state(load)
     planned: list[SubtaskPlan] = []
-    for earlier in compiled.subtasks[: subtask.index]:
-        if progress is not None:
-            progress(earlier, None)
-        result = planner.plan_subtask(earlier, state)
+    for result, after in plan_chain(planner, compiled.subtasks[: subtask.index], state, progress):
         planned.append(result)
-        if progress is not None:
-            progress(earlier, result)
         if result.outcome == "failed":
             return Where(subtask, tuple(planned), result, (), ())
-        state = planner.apply(earlier, state, result.end)
+        state = after
     return Where(subtask, tuple(planned), None, *_places(robot, subtask, state, planner))
 
 

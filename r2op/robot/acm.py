@@ -51,7 +51,7 @@ def matches(pattern: str, name: str) -> bool:
 
 
 @dataclass(frozen=True, slots=True)
-class Rule:
+class ContactRule:
     """Allow (or forbid) contact between bodies matching ``a`` and bodies matching ``b``.
 
     Attributes:
@@ -82,9 +82,11 @@ class AllowedCollisionMatrix:
 
     __slots__ = ("_disabled", "_rules")
 
-    def __init__(self, disabled: Iterable[Iterable[str]] = (), rules: Iterable[Rule] = ()) -> None:
+    def __init__(
+        self, disabled: Iterable[Iterable[str]] = (), rules: Iterable[ContactRule] = ()
+    ) -> None:
         self._disabled: frozenset[frozenset[str]] = frozenset(frozenset(pair) for pair in disabled)
-        self._rules: tuple[Rule, ...] = tuple(rules)
+        self._rules: tuple[ContactRule, ...] = tuple(rules)
 
     @classmethod
     def from_pairs(cls, pairs: Iterable[NamedPair]) -> AllowedCollisionMatrix:
@@ -100,17 +102,17 @@ class AllowedCollisionMatrix:
         return self._disabled
 
     @property
-    def rules(self) -> tuple[Rule, ...]:
+    def rules(self) -> tuple[ContactRule, ...]:
         """The rules, in order of application."""
         return self._rules
 
     def allow(self, a: str, b: str = "*") -> AllowedCollisionMatrix:
         """A matrix that also allows contact between bodies matching ``a`` and ``b``."""
-        return AllowedCollisionMatrix(self._disabled, (*self._rules, Rule(a, b, True)))
+        return AllowedCollisionMatrix(self._disabled, (*self._rules, ContactRule(a, b, True)))
 
     def forbid(self, a: str, b: str = "*") -> AllowedCollisionMatrix:
         """A matrix that checks bodies matching ``a`` against bodies matching ``b`` again."""
-        return AllowedCollisionMatrix(self._disabled, (*self._rules, Rule(a, b, False)))
+        return AllowedCollisionMatrix(self._disabled, (*self._rules, ContactRule(a, b, False)))
 
     def allowed(self, name_a: str, name_b: str) -> bool:
         """True when bodies ``name_a`` and ``name_b`` may touch (the pair is not checked)."""

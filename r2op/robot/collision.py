@@ -4,7 +4,7 @@ Robot geometry comes from ``robot.yaml``'s ``collision:`` block: capsules, spher
 cylinders and meshes in each link's frame, padded by ``collision_margin`` (radii grow by it,
 box and cylinder sides by twice it, a convex mesh hull is swept by a sphere of it; a mesh
 checked by its triangles is not padded). Scene objects are plain data
-(:class:`SceneObject`, :class:`Shape` types) placed in the world frame; an attached object
+(:class:`CollisionObject`, :class:`Shape` types) placed in the world frame; an attached object
 moves rigidly with a robot link. All of it goes into one pinocchio ``GeometryModel`` holding
 every pair of distinct bodies; the active ones are exactly the pairs the
 :class:`~r2op.robot.acm.AllowedCollisionMatrix` leaves enabled, checked through pinocchio's
@@ -33,7 +33,7 @@ import pinocchio as pin
 
 from r2op.errors import R2opError
 from r2op.robot.acm import AllowedCollisionMatrix
-from r2op.robot.description import CollisionShape
+from r2op.robot.description import CollisionShape, padded_extent, padded_radius
 from r2op.robot.model import Robot
 
 FloatArray = npt.NDArray[np.float64]
@@ -252,7 +252,7 @@ Shape = Box | Sphere | Cylinder | Capsule | Mesh
 
 
 @dataclass(frozen=True, eq=False)
-class SceneObject:
+class CollisionObject:
     """A rigid scene object: named shapes at a world pose.
 
     Attributes:
@@ -273,9 +273,34 @@ class SceneObject:
         object.__setattr__(self, "pose", _pose(self.pose))
         object.__setattr__(self, "shapes", tuple(self.shapes))
 
-    def moved(self, pose: FloatArray) -> SceneObject:
+    def moved(self, pose: FloatArray) -> CollisionObject:
         """The same object at world pose ``pose``."""
         return dataclasses.replace(self, pose=_pose(pose))
+
+    def padded(self, margin: float) -> CollisionObject:
+        """The same object with every shape grown by ``margin`` [m] (:func:`padded`)."""
+        return dataclasses.replace(self, shapes=tuple(padded(s, margin) for s in self.shapes))
+
+
+def padded(shape: Shape, margin: float) -> Shape:
+    """``shape`` grown by ``margin`` [m] on every side, as ``collision_margin`` grows the
+    robot's: radii by it, box and cylinder sides by twice it, a convex hull swept by it. A
+    mesh checked by its triangles has no inside to grow and is returned as it is."""
+    match shape:
+        case Box(size=(x, y, z)):
+            size = (padded_extent(x, margin), padded_extent(y, margin), padded_extent(z, margin))
+            return dataclasses.replace(shape, size=size)
+        case Sphere() | Capsule():
+            return dataclasses.replace(shape, radius=padded_radius(shape.radius, margin))
+        case Cylinder():
+            return dataclasses.replace(
+                shape,
+                radius=padded_radius(shape.radius, margin),
+                length=padded_extent(shape.length, margin),
+            )
+        case Mesh(convex=True):
+            return dataclasses.replace(shape, padding=padded_radius(shape.padding, margin))
+    return shape
 
 
 @dataclass(frozen=True, slots=True)
@@ -341,23 +366,24 @@ def robot_shape(shape: CollisionShape, margin: float = 0.0, folder: Path | None 
     Raises:
         CollisionWorldError: a mesh file is missing or unreadable.
     """
+    return padded(_unpadded(shape, folder), margin)
+
+
+def _unpadded(shape: CollisionShape, folder: Path | None) -> Shape:
     if shape.box is not None:
         box = shape.box
-        size = (box.size[0] + 2 * margin, box.size[1] + 2 * margin, box.size[2] + 2 * margin)
-        return Box(size, _origin(box.xyz, box.rpy))
+        return Box(box.size, _origin(box.xyz, box.rpy))
     if shape.cylinder is not None:
         c = shape.cylinder
-        return Cylinder(c.radius + margin, c.length + 2 * margin, _origin(c.xyz, c.rpy))
+        return Cylinder(c.radius, c.length, _origin(c.xyz, c.rpy))
     if shape.mesh is not None:
         m = shape.mesh
-        path = (folder or Path.cwd()) / m.file
-        padding = margin if m.convex else 0.0
-        mesh = _mesh_file(path, tuple(m.scale), m.convex)
-        return dataclasses.replace(mesh, pose=_origin(m.xyz, m.rpy), padding=padding)
+        mesh = _mesh_file((folder or Path.cwd()) / m.file, tuple(m.scale), m.convex)
+        return dataclasses.replace(mesh, pose=_origin(m.xyz, m.rpy), padding=0.0)
     if shape.sphere is not None:
         pose = np.eye(4)
         pose[:3, 3] = shape.sphere.center
-        return Sphere(shape.sphere.radius + margin, pose)
+        return Sphere(shape.sphere.radius, pose)
     assert shape.capsule is not None
     a = np.array(shape.capsule.a, dtype=float)
     b = np.array(shape.capsule.b, dtype=float)
@@ -366,7 +392,7 @@ def robot_shape(shape: CollisionShape, margin: float = 0.0, folder: Path | None 
     pose[:3, 3] = (a + b) / 2.0
     if length >= 1e-9:
         pose[:3, :3] = _rotation_z_to((b - a) / length)
-    return Capsule(shape.capsule.radius + margin, length if length >= 1e-9 else 0.0, pose)
+    return Capsule(shape.capsule.radius, length if length >= 1e-9 else 0.0, pose)
 
 
 def _coal_shape(shape: Shape) -> coal.CollisionGeometry:
@@ -445,7 +471,7 @@ class CollisionWorld:
     def __init__(
         self,
         robot: Robot,
-        objects: Iterable[SceneObject] = (),
+        objects: Iterable[CollisionObject] = (),
         acm: AllowedCollisionMatrix | None = None,
         *,
         broad_phase: bool = True,
@@ -458,7 +484,7 @@ class CollisionWorld:
         self._acm = acm or AllowedCollisionMatrix.from_pairs(robot.description.disabled_collisions)
         self._links: tuple[str, ...] = tuple(robot.description.collision)
         self._robot_parts = _robot_parts(robot)
-        self._objects: dict[str, SceneObject] = {}
+        self._objects: dict[str, CollisionObject] = {}
         self._attached: dict[str, _Attachment] = {}
         for obj in objects:
             self._add(obj)
@@ -466,7 +492,7 @@ class CollisionWorld:
 
     # ---------------------------------------------------------------- building
 
-    def _add(self, obj: SceneObject) -> None:
+    def _add(self, obj: CollisionObject) -> None:
         if obj.name in self._objects:
             raise CollisionWorldError(f"scene object {obj.name} already exists")
         if obj.name in self.robot.frame_names:
@@ -617,7 +643,7 @@ class CollisionWorld:
         return self._links
 
     @property
-    def objects(self) -> Mapping[str, SceneObject]:
+    def objects(self) -> Mapping[str, CollisionObject]:
         """Scene objects by name (an attached object's pose is the one it had when attached)."""
         return dict(self._objects)
 
@@ -636,7 +662,7 @@ class CollisionWorld:
         """Number of primitive pairs checked (those the ACM leaves enabled)."""
         return int(np.count_nonzero(self._active))
 
-    def add_object(self, obj: SceneObject) -> None:
+    def add_object(self, obj: CollisionObject) -> None:
         """Add a scene object at its world pose."""
         self._add(obj)
         self._rebuild()
@@ -695,7 +721,7 @@ class CollisionWorld:
         pose: FloatArray = self._link_pose(attachment.link, q) @ attachment.object_in_link
         return pose
 
-    def _require(self, name: str) -> SceneObject:
+    def _require(self, name: str) -> CollisionObject:
         try:
             return self._objects[name]
         except KeyError:

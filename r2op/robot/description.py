@@ -89,6 +89,17 @@ class MeshGeometry(_Placed):
 SHAPE_KINDS = ("capsule", "sphere", "box", "cylinder", "mesh")
 
 
+def padded_radius(radius: float, margin: float) -> float:
+    """A radius grown by a ``collision_margin`` of ``margin`` [m]: by the margin."""
+    return radius + margin
+
+
+def padded_extent(extent: float, margin: float) -> float:
+    """A box's side or a cylinder's length grown by a ``collision_margin`` of ``margin``
+    [m]: by twice the margin, one at each end."""
+    return extent + 2 * margin
+
+
 class CollisionShape(_Model):
     """One collision primitive of a link: exactly one of ``capsule``, ``sphere``, ``box``,
     ``cylinder`` or ``mesh``."""

@@ -10,12 +10,16 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass, field
-from typing import TypeVar
+from typing import Final, TypeVar
 
 from r2op.errors import FrameNotFound
 from r2op.robot.urdf import UrdfTree
 
 T = TypeVar("T")
+
+WORLD: Final = "world"
+"""The name of the world frame: the base of global constraints and of free frames (the
+floating base, free objects), a root of its own; never a robot link."""
 
 
 @dataclass(frozen=True, slots=True)

@@ -39,7 +39,7 @@ from r2op.robot.description import DisabledReason
 from r2op.robot.folder import DESCRIPTION_FILE
 from r2op.robot.graph import KinematicGraph
 from r2op.robot.srdf import Srdf, SrdfGroup, read_srdf
-from r2op.robot.urdf import UrdfTree, read_urdf
+from r2op.robot.urdf import UrdfTree, parse_urdf, urdf_tree
 
 MeshMode = Literal["convex", "bvh"]
 MESH_FOLDER = "meshes"
@@ -133,10 +133,9 @@ class _MeshResolver:
 
 
 def _collision_shapes(
-    urdf: Path, meshes: _MeshResolver, mode: MeshMode, report: ImportReport
+    root: ET.Element, meshes: _MeshResolver, mode: MeshMode, report: ImportReport
 ) -> dict[str, list[dict[str, Any]]]:
-    """``robot.yaml``'s ``collision:`` from the URDF's ``<collision>`` elements."""
-    root = ET.parse(urdf).getroot()
+    """``robot.yaml``'s ``collision:`` from the ``<collision>`` elements of a URDF's root."""
     collision: dict[str, list[dict[str, Any]]] = {}
     for link in root.findall("link"):
         name = link.attrib["name"]
@@ -195,11 +194,11 @@ def _collision_shapes(
     return collision
 
 
-def _continuous_as_revolute(urdf: Path, out: Path, report: ImportReport) -> None:
-    """Copy the URDF to ``out``, each ``continuous`` joint made revolute in [−π, π]."""
-    tree = ET.parse(urdf)
+def _continuous_as_revolute(root: ET.Element, urdf: Path, out: Path, report: ImportReport) -> None:
+    """Copy the URDF ``urdf`` (its parsed ``root``) to ``out``, each ``continuous`` joint
+    made revolute in [−π, π], in ``root`` too."""
     changed = []
-    for joint in tree.getroot().findall("joint"):
+    for joint in root.findall("joint"):
         kind = joint.attrib.get("type")
         if kind in ("planar", "floating"):
             raise RobotDescriptionError(
@@ -217,7 +216,7 @@ def _continuous_as_revolute(urdf: Path, out: Path, report: ImportReport) -> None
     if not changed:
         shutil.copyfile(urdf, out)
         return
-    tree.write(out, encoding="unicode", xml_declaration=True)
+    ET.ElementTree(root).write(out, encoding="unicode", xml_declaration=True)
     report.warnings.append(f"continuous joints made revolute in [-pi, pi]: {', '.join(changed)}")
 
 
@@ -323,10 +322,10 @@ def _group_links(group: SrdfGroup, tree: UrdfTree, graph: KinematicGraph) -> lis
     return list(dict.fromkeys(links))
 
 
-def _mimics(urdf: Path) -> dict[str, tuple[str, float, float]]:
-    """Mimic joints: joint → (the joint it follows, multiplier, offset)."""
+def _mimics(root: ET.Element) -> dict[str, tuple[str, float, float]]:
+    """Mimic joints of a URDF's root: joint → (the joint it follows, multiplier, offset)."""
     out = {}
-    for joint in ET.parse(urdf).getroot().findall("joint"):
+    for joint in root.findall("joint"):
         mimic = joint.find("mimic")
         if mimic is not None and "joint" in mimic.attrib:
             out[joint.attrib["name"]] = (
@@ -432,21 +431,22 @@ def import_robot(
         RobotDescriptionError: the files are unreadable, or the robot cannot be a r2op robot
             (a planar or floating joint, an unknown ``torso``).
     """
-    tree = read_urdf(urdf)
+    document = parse_urdf(urdf)  # the only reading of the URDF
+    tree = urdf_tree(document, urdf)
     parsed: Srdf | None = read_srdf(srdf) if srdf is not None else None
     robot_name = name or (parsed.name if parsed is not None else tree.name)
     out.mkdir(parents=True, exist_ok=True)
     report = ImportReport(folder=out, name=robot_name)
     urdf_name = f"{robot_name}.urdf"
-    _continuous_as_revolute(urdf, out / urdf_name, report)
-    tree = read_urdf(out / urdf_name)
+    _continuous_as_revolute(document, urdf, out / urdf_name, report)
+    tree = urdf_tree(document, out / urdf_name)  # what the written URDF says
     graph = KinematicGraph.from_urdf(tree)
     for link, what in ((torso, "torso"), (argos_frame, "argos frame")):
         if link is not None and link not in tree.links:
             raise RobotDescriptionError(f"{what} {link} is not a link of {urdf}")
     try:
         collision = _collision_shapes(
-            urdf, _MeshResolver(urdf, list(package_dirs), out), mesh, report
+            document, _MeshResolver(urdf, list(package_dirs), out), mesh, report
         )
     except (KeyError, ValueError) as error:
         raise RobotDescriptionError(f"malformed <collision> in {urdf}: {error!r}") from error
@@ -510,7 +510,7 @@ def import_robot(
                 "links": sorted({glob.escape(link) for link in links}),
             }
         neutral = _neutral(tree)
-        mimics = _mimics(urdf)
+        mimics = _mimics(document)
         if mimics:
             report.warnings.append(
                 f"mimic joints {', '.join(mimics)}: independent joints in r2op (they follow "

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from r2op.errors import RobotDescriptionError
 from r2op.robot.folder import RobotFolder
+from r2op.robot.graph import WORLD
 
 VIRTUAL_JOINT = "world_joint"
 """The name ``export-srdf`` gives the floating virtual joint from ``world`` to the base."""
@@ -187,7 +188,7 @@ def export_srdf(folder: RobotFolder) -> str:
             "virtual_joint",
             name=VIRTUAL_JOINT,
             type="floating",
-            parent_frame="world",
+            parent_frame=WORLD,
             child_link=d.base,
         )
     groups: list[tuple[str, list[tuple[str, dict[str, str]]]]] = []

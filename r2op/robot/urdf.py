@@ -85,10 +85,28 @@ def read_urdf(path: Path) -> UrdfTree:
     Raises:
         RobotDescriptionError: the file is missing, not XML, or not a single tree.
     """
+    return urdf_tree(parse_urdf(path), path)
+
+
+def parse_urdf(path: Path) -> ET.Element:
+    """The ``<robot>`` element of the URDF at ``path``.
+
+    Raises:
+        RobotDescriptionError: the file is missing or not XML.
+    """
     try:
-        root = ET.parse(path).getroot()
+        return ET.parse(path).getroot()
     except (OSError, ET.ParseError) as error:
         raise RobotDescriptionError(f"cannot read URDF {path}: {error}") from error
+
+
+def urdf_tree(root: ET.Element, path: Path) -> UrdfTree:
+    """The kinematic tree of a URDF's ``<robot>`` element, read from ``path`` (named in
+    errors, and the robot's name when the element has none).
+
+    Raises:
+        RobotDescriptionError: it is not a single tree.
+    """
     try:
         # the robot's own links and joints: a <transmission> also holds <joint> elements
         links = tuple(link.attrib["name"] for link in root.findall("link"))

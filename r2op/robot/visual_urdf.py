@@ -21,9 +21,10 @@ becomes these :class:`Primitive` objects, in the link frame:
   only if it can read that path (Foxglove's desktop app on the machine that has the robot
   folder); a ``convex`` mesh is drawn as the mesh, not as the hull the planner checks.
 
-Sizes are padded by ``collision_margin`` as the collision world pads them (radii grow by
-it, box sides and cylinder lengths by twice it; meshes are drawn unpadded), unless
-``padded=False``.
+Sizes are padded by ``collision_margin`` by the collision world's rules
+(:func:`r2op.robot.description.padded_radius`, :func:`~r2op.robot.description.padded_extent`:
+radii grow by it, box sides and cylinder lengths by twice it; meshes are drawn unpadded),
+unless ``padded=False``.
 
 A URDF that already has ``<visual>`` elements (an imported robot with meshes) keeps them:
 such a link is drawn by its own visuals and r2op's shapes are only added as its
@@ -47,6 +48,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
+from r2op.robot.description import padded_extent, padded_radius
 from r2op.robot.folder import RobotFolder
 
 if TYPE_CHECKING:
@@ -133,7 +135,8 @@ def primitives(
     """
     capsule = shape.capsule
     if capsule is not None:
-        a, b, radius = _vector(capsule.a), _vector(capsule.b), float(capsule.radius) + margin
+        a, b = _vector(capsule.a), _vector(capsule.b)
+        radius = padded_radius(float(capsule.radius), margin)
         axis = (b[0] - a[0], b[1] - a[1], b[2] - a[2])
         length = math.sqrt(sum(c * c for c in axis))
         if length < 1e-9:
@@ -147,15 +150,16 @@ def primitives(
         ]
     sphere = shape.sphere
     if sphere is not None:
-        radius = float(sphere.radius) + margin
+        radius = padded_radius(float(sphere.radius), margin)
         return [Primitive("sphere", _vector(sphere.center), _ZERO, (radius,), part="sphere")]
     box = shape.box
     if box is not None:
-        size = tuple(float(s) + 2 * margin for s in box.size)
+        size = tuple(padded_extent(float(s), margin) for s in box.size)
         return [Primitive("box", _vector(box.xyz), _vector(box.rpy), size, part="box")]
     cylinder = shape.cylinder
     if cylinder is not None:
-        size = (float(cylinder.radius) + margin, float(cylinder.length) + 2 * margin)
+        radius = padded_radius(float(cylinder.radius), margin)
+        size = (radius, padded_extent(float(cylinder.length), margin))
         xyz, rpy = _vector(cylinder.xyz), _vector(cylinder.rpy)
         return [Primitive("cylinder", xyz, rpy, size, part="cylinder")]
     mesh = shape.mesh

@@ -66,6 +66,8 @@ from r2op.run.messages import (
     ConstraintError,
     FrameTree,
     SceneEntity,
+    SubtaskEvent,
+    SubtaskStatus,
     Transform,
     array_json,
     joint_states_template,
@@ -87,8 +89,6 @@ FloatArray = npt.NDArray[np.float64]
 Level = Literal["debug", "info", "warning", "error", "fatal"]
 LEVELS: dict[str, int] = {"debug": 1, "info": 2, "warning": 3, "error": 4, "fatal": 5}
 DEFAULT_CHUNK_SIZE = 128 * 1024
-WORLD = "world"
-
 TOPICS: dict[str, str] = {
     "/tf": "foxglove.FrameTransforms",
     "/tf_static": "foxglove.FrameTransforms",
@@ -484,17 +484,8 @@ class RunLogWriter:
         time: float,
         subtask: str,
         index: int,
-        event: Literal["start", "end", "run_end"],
-        status: Literal[
-            "running",
-            "ok",
-            "violated",
-            "planning_failed",
-            "fault",
-            "skipped",
-            "interrupted",
-            "error",
-        ],
+        event: SubtaskEvent,
+        status: SubtaskStatus,
         message: str = "",
         duration: float = 0.0,
     ) -> None:

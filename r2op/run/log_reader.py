@@ -223,7 +223,7 @@ def iter_messages(path: str | Path, topics: Iterable[str] | None = None) -> Iter
     """
     path = Path(path)
     wanted = None if topics is None else set(topics)
-    indexed, _ = _indexed(path, wanted)
+    indexed, _, _ = _indexed(path, wanted)
     if indexed is not None:
         yield from indexed
         return
@@ -236,18 +236,55 @@ def damage(path: str | Path) -> str | None:
     return _indexed(Path(path), None)[1]
 
 
-def _indexed(path: Path, wanted: set[str] | None) -> tuple[list[LogMessage] | None, str | None]:
-    """The messages of a closed file through its index, every chunk's CRC checked:
-    ``(messages, None)``; ``(None, why)`` when a chunk does not check out; ``(None, None)``
-    for a file without a summary (a killed writer's) or without chunks."""
+@dataclass(frozen=True)
+class ResumePoint:
+    """What resuming from a run log needs (:func:`resume_point`).
+
+    Attributes:
+        checkpoint: the last ``/r2op/checkpoint`` (:func:`last_checkpoint`), if any.
+        run: the ``r2op.run`` metadata (:attr:`RunLog.run`).
+        damage: why a closed log does not read through (:func:`damage`), or ``None``.
+    """
+
+    checkpoint: dict[str, Any] | None
+    run: dict[str, str]
+    damage: str | None
+
+
+def resume_point(path: str | Path) -> ResumePoint:
+    """The last checkpoint, run metadata and damage of a run log, read once: through the
+    index for a closed log whose chunks all check out, else linearly (a killed writer's
+    file). A damaged log is read linearly up to its damaged chunk, and its checkpoints
+    through the index, which may still read them all (:func:`last_checkpoint`)."""
+    path = Path(path)
+    topic = "/r2op/checkpoint"
+    messages, damaged, metadata = _indexed(path, None)
+    if messages is None:
+        records = _scan(path, {topic})
+        metadata = records.metadata
+        if damaged is not None:
+            messages = _indexed(path, {topic})[0]
+        if messages is None:
+            messages = sorted(records.messages, key=lambda m: m.time)
+    checkpoint = next((m.data for m in reversed(messages) if m.topic == topic), None)
+    return ResumePoint(checkpoint, metadata.get("r2op.run", {}), damaged)
+
+
+def _indexed(
+    path: Path, wanted: set[str] | None
+) -> tuple[list[LogMessage] | None, str | None, dict[str, dict[str, str]]]:
+    """The messages and metadata of a closed file through its index, every chunk's CRC
+    checked: ``(messages, None, metadata)``; ``(None, why, {})`` when a chunk does not check
+    out; ``(None, None, {})`` for a file without a summary (a killed writer's) or without
+    chunks."""
     with path.open("rb") as stream:
         reader = make_reader(stream, validate_crcs=True)
         try:
             summary = reader.get_summary()
         except Exception:  # no footer: a killed writer's file
-            return None, None
+            return None, None, {}
         if summary is None or not summary.chunk_indexes:
-            return None, None
+            return None, None, {}
         try:
             messages = [
                 LogMessage(
@@ -259,8 +296,10 @@ def _indexed(path: Path, wanted: set[str] | None) -> tuple[list[LogMessage] | No
                 for schema, channel, record in reader.iter_messages(topics=wanted)
             ]
         except Exception as error:  # a chunk whose CRC (or compression) does not check out
-            return None, f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
-        return messages, None
+            why = f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
+            return None, why, {}
+        metadata = {record.name: dict(record.metadata) for record in reader.iter_metadata()}
+        return messages, None, metadata
 
 
 def read_log(path: str | Path) -> RunLog:

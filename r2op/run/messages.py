@@ -19,12 +19,20 @@ import numpy as np
 import numpy.typing as npt
 from scipy.spatial.transform import Rotation
 
+from r2op.robot.graph import WORLD
+
 if TYPE_CHECKING:
     from r2op.robot.model import Robot
     from r2op.run.backend import MeasuredState
 
 FloatArray = npt.NDArray[np.float64]
-WORLD = "world"
+
+SubtaskEvent = Literal["start", "end", "run_end"]
+"""The events of ``/r2op/subtask``: a subtask's start and end, and the end of the run."""
+SubtaskStatus = Literal[
+    "running", "ok", "violated", "planning_failed", "fault", "skipped", "interrupted", "error"
+]
+"""The statuses of ``/r2op/subtask``: ``running`` at a start, the outcome at an end."""
 
 
 def to_ns(time: float) -> int:

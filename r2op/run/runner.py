@@ -22,7 +22,8 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 
-from r2op.analysis.stacks import resolve_effector
+from r2op.analysis.sequencing import resolve_effector
+from r2op.codes import RunStatus
 from r2op.compile.compiler import CompiledOperation, CompiledSubtask
 from r2op.compile.output import changed_subtasks, fingerprint, subtask_fingerprints, to_json
 from r2op.errors import R2opError
@@ -30,7 +31,7 @@ from r2op.language import models as spec
 from r2op.language.load import LoadResult
 from r2op.plan.constraints import bind
 from r2op.plan.operation import PlanningTime, SubtaskPlan, SubtaskPlanner, acm_of
-from r2op.plan.planner import PlannerOptions
+from r2op.plan.planner import PlanningOptions
 from r2op.plan.resolve import resolve
 from r2op.robot.collision import Box, Capsule, Cylinder, Sphere, robot_shape
 from r2op.robot.collision import Shape as CollisionShapeType
@@ -38,7 +39,7 @@ from r2op.robot.model import Robot
 from r2op.robot.visual_urdf import visual_urdf
 from r2op.run.backend import Backend, ExecutionResult, Fault
 from r2op.run.log import LogWriteError, RunLogWriter
-from r2op.run.log_reader import damage, last_checkpoint, read_log
+from r2op.run.log_reader import resume_point
 from r2op.run.messages import ConstraintError, FrameTree, SceneEntity, Shape, state_objects
 from r2op.run.simulator import SimObject, SimulatedR2, SimulationOptions, roll_pitches
 from r2op.scene.world import Held, WorldState, collision_shape, pose_matrix
@@ -46,7 +47,6 @@ from r2op.scene.world import Held, WorldState, collision_shape, pose_matrix
 FloatArray = npt.NDArray[np.float64]
 RecordStatus = Literal["ok", "violated", "planning_failed", "fault", "skipped"]
 ViolationPolicy = Literal["stop-held", "stop", "warn"]
-RunStatus = Literal["ok", "planning_failed", "fault", "interrupted", "io_error", "error"]
 
 
 VIOLATION_ALLOWANCE = (1e-3, 1e-3)
@@ -83,7 +83,7 @@ class RunOptions:
     realtime: bool = False
     simulation: SimulationOptions = field(default_factory=SimulationOptions)
     log_rate: float = 50.0
-    planner: PlannerOptions = field(default_factory=PlannerOptions)
+    planner: PlanningOptions = field(default_factory=PlanningOptions)
     force: bool = False
     on_violation: ViolationPolicy = "stop-held"
     violation_allowance: tuple[float, float] = VIOLATION_ALLOWANCE
@@ -226,7 +226,7 @@ def sim_objects(state: WorldState, start_grasp: str | None = None) -> list[SimOb
     for name, obj in state.objects.items():
         pose = np.array(state.poses[name]) if name in state.poses else np.eye(4)
         grasps = {start[1]: start[2]} if start is not None and start[0] == name else {}
-        if ("grasp" in obj.frames or grasps) and not obj.waypoints:
+        if ("grasp" in obj.frames or grasps) and not obj.movable:
             if "grasp" in obj.frames:
                 grasps["grasp"] = pose_matrix(obj.frames["grasp"])
             objects.append(SimObject(name, pose, grasps, True))
@@ -390,11 +390,10 @@ class Runner:
                 operation's.
         """
         try:
-            checkpoint = last_checkpoint(resume)
-            run = read_log(resume).run
-            damaged = damage(resume)
+            point = resume_point(resume)
         except Exception as error:
             raise ResumeError(f"{resume} is not a readable run log: {error}") from error
+        checkpoint, run, damaged = point.checkpoint, point.run, point.damage
         if checkpoint is None:
             raise ResumeError(f"{resume} has no completed subtask to resume from")
         if damaged is not None and not self.options.force:
@@ -714,27 +713,31 @@ class Runner:
 
     def _act(self, subtask: CompiledSubtask, state: WorldState, backend: Backend) -> Fault | None:
         """Send a subtask's action to the backend (a fault if it fails)."""
-        action = subtask.action or {}
-        if "dock" in action or "gripper" in action:
-            name = str(action.get("dock") or action.get("gripper"))
-            command: Any = "close" if "dock" in action else action["command"]
-            effector = resolve_effector(self.robot.folder, name)
-            link = effector[1].tip if effector is not None else name
-            result = backend.gripper(link, command, subtask=subtask.name)
-            if result.fault is None and "dock" in action and result.object != action["onto"]:
-                return self._wrong_catch(subtask, link, str(action["onto"]), result.object)
-            return result.fault
-        if "grasp" in action:
-            obj, link = str(action["object"]), str(action["grasp"])
-            result = backend.gripper(link, "close", subtask=subtask.name)
-            if result.fault is None and result.object not in (None, obj):
-                return self._wrong_catch(subtask, link, obj, result.object)
-            if result.fault is None and obj not in {a.object for a in backend.state().attached}:
-                backend.attach(obj, link)
-            return result.fault
-        if "release" in action:
-            backend.detach(str(action["release"]))
+        match subtask.action:
+            case spec.DockAction(dock=name, onto=onto):
+                link = self._gripper_link(name)
+                result = backend.gripper(link, "close", subtask=subtask.name)
+                if result.fault is None and result.object != onto:
+                    return self._wrong_catch(subtask, link, onto, result.object)
+                return result.fault
+            case spec.GripperAction(gripper=name, command=command):
+                link = self._gripper_link(name)
+                return backend.gripper(link, command, subtask=subtask.name).fault
+            case spec.GraspAction(grasp=link, object=obj):
+                result = backend.gripper(link, "close", subtask=subtask.name)
+                if result.fault is None and result.object not in (None, obj):
+                    return self._wrong_catch(subtask, link, obj, result.object)
+                if result.fault is None and obj not in {a.object for a in backend.state().attached}:
+                    backend.attach(obj, link)
+                return result.fault
+            case spec.ReleaseAction(release=obj):
+                backend.detach(obj)
         return None
+
+    def _gripper_link(self, name: str) -> str:
+        """The link a gripper command acts on: the tip of end effector ``name``, else ``name``."""
+        effector = resolve_effector(self.robot.folder, name)
+        return effector[1].tip if effector is not None else name
 
     @staticmethod
     def _wrong_catch(subtask: CompiledSubtask, link: str, wanted: str, caught: str | None) -> Fault:

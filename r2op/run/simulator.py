@@ -223,7 +223,7 @@ def _pose_error(a: pin.SE3, b: pin.SE3) -> tuple[float, float]:
 
 
 @dataclass(frozen=True, eq=False)
-class _Motion:
+class _SimulatedMotion:
     """Ticks 1 … m of one execution, simulated at once (row k − 1 holds tick k).
 
     Attributes:
@@ -385,7 +385,9 @@ class SimulatedR2:
         measured = np.concatenate([start_q[None], motion.q[:end]])
         return self._finish(subtask, times[: end + 1], measured, commanded[: end + 1], fault)
 
-    def _simulate(self, commands: FloatArray, check_every: int, hold_check: bool) -> _Motion:
+    def _simulate(
+        self, commands: FloatArray, check_every: int, hold_check: bool
+    ) -> _SimulatedMotion:
         """Ticks 1 … m following ``commands`` (m, nq) from the current state (unchanged).
 
         ``hold_check``: keep the placements of the non-stance held links at every
@@ -439,7 +441,7 @@ class SimulatedR2:
             tilt = roll_pitches(rotation @ gimbal_b[:, :3, :3], self._level)
         else:
             tilt = np.repeat(np.array([self._roll_pitch]), m, axis=0)
-        return _Motion(joints, q, nominals, theta, delta, tilt, held)
+        return _SimulatedMotion(joints, q, nominals, theta, delta, tilt, held)
 
     def _base_kinematics_of(
         self, joints: FloatArray, check_every: int, hold_check: bool
@@ -483,7 +485,7 @@ class SimulatedR2:
 
     def _first_fault(
         self,
-        motion: _Motion,
+        motion: _SimulatedMotion,
         times: FloatArray,
         commanded: FloatArray,
         subtask: str,
@@ -562,7 +564,7 @@ class SimulatedR2:
                 )
         return None
 
-    def _commit(self, motion: _Motion, i: int) -> None:
+    def _commit(self, motion: _SimulatedMotion, i: int) -> None:
         """Make row ``i`` of ``motion`` the current state."""
         self._qj = motion.joints[i].copy()
         self._theta = motion.theta[i].copy()

@@ -20,12 +20,12 @@ import pinocchio as pin
 
 from r2op.errors import FrameNotFound, R2opError
 from r2op.language import models as spec
-from r2op.robot.collision import Box, Capsule, Cylinder, Mesh, SceneObject, Shape, Sphere
+from r2op.robot.collision import Box, Capsule, CollisionObject, Cylinder, Mesh, Shape, Sphere
+from r2op.robot.graph import WORLD
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import BASE_NQ, Robot
 
 FloatArray = npt.NDArray[np.float64]
-WORLD = "world"
 
 
 def pose_matrix(pose: spec.Pose) -> FloatArray:
@@ -158,10 +158,10 @@ class WorldState:
         held = {k: v for k, v in self.held.items() if k != name}
         return dataclasses.replace(self, held=held, poses={**self.poses, name: pose})
 
-    def collision_objects(self, folder: Path, kin: Kinematics) -> list[SceneObject]:
+    def collision_objects(self, folder: Path, kin: Kinematics) -> list[CollisionObject]:
         """The objects with shapes, at their current world poses, for a collision world."""
         return [
-            SceneObject(
+            CollisionObject(
                 name,
                 self.object_pose(name, kin),
                 tuple(collision_shape(s, folder) for s in obj.shapes),

@@ -45,6 +45,22 @@ class SweepError(R2opError):
     """A sweep that cannot go on (no Ray, a worker that compiled another operation)."""
 
 
+class Collected:
+    """The rows of a sweep as they arrive, in the order of its seeds: an engine's result, and
+    what an interrupted sweep has so far when its caller passes one in."""
+
+    def __init__(self, seeds: int) -> None:
+        self._rows: list[Row | None] = [None] * seeds
+
+    def add(self, index: int, row: Row) -> None:
+        """The row of the ``index``-th seed."""
+        self._rows[index] = row
+
+    def rows(self) -> list[Row]:
+        """The rows so far, in the order of the seeds."""
+        return [row for row in self._rows if row is not None]
+
+
 def _crashed(seed: int, names: Sequence[str], how: str) -> Row:
     skipped = tuple(SubtaskResult(name, "skipped") for name in names)
     return Row(seed, "crashed", None, skipped, message=f"the worker process died ({how})")
@@ -81,8 +97,11 @@ def run_local(
     jobs: int,
     on_row: OnRow | None = None,
     on_tick: OnTick | None = None,
+    *,
+    into: Collected | None = None,
 ) -> list[Row]:
-    """The rows of ``seeds``, each from a child forked for it, ``jobs`` at a time.
+    """The rows of ``seeds``, each from a child forked for it, ``jobs`` at a time, collected
+    in ``into`` (a new one when None).
 
     The parent starts no threads (a fork copies only the forking thread; a lock another
     thread held would stay locked in the child), and its objects are frozen out of the
@@ -92,7 +111,7 @@ def run_local(
     names = [s.name for s in task.compiled.subtasks]
     pending = deque(enumerate(seeds))
     running: dict[Connection, tuple[BaseProcess, int, int]] = {}
-    rows: list[Row | None] = [None] * len(seeds)
+    collected = Collected(len(seeds)) if into is None else into
     gc.collect()
     gc.freeze()
     try:
@@ -118,7 +137,7 @@ def run_local(
                     row = _crashed(seed, names, _exit_reason(child.exitcode))
                 connection.close()
                 child.join()
-                rows[index] = row
+                collected.add(index, row)
                 if on_row is not None:
                     on_row(row)
             if on_tick is not None:
@@ -129,7 +148,7 @@ def run_local(
             left.join()
             connection.close()
         gc.unfreeze()
-    return [row for row in rows if row is not None]
+    return collected.rows()
 
 
 def _check_reachable(address: str, timeout: float = 5.0) -> None:
@@ -161,11 +180,13 @@ def run_ray(
     address: str | None = None,
     on_row: OnRow | None = None,
     on_tick: OnTick | None = None,
+    into: Collected | None = None,
 ) -> list[Row]:
     """The rows of ``seeds`` as Ray tasks, at most ``jobs`` at a time (default: the
     cluster's CPUs), on the cluster at ``address`` or a local instance started here with
-    ``jobs`` CPUs. ``names`` are the subtasks (for a crashed worker's row), ``fingerprint``
-    the driver's compiled fingerprint every worker must match.
+    ``jobs`` CPUs, collected in ``into`` (a new one when None). ``names`` are the subtasks
+    (for a crashed worker's row), ``fingerprint`` the driver's compiled fingerprint every
+    worker must match.
 
     Raises:
         SweepError: Ray is not installed, cannot connect, or a worker compiled another
@@ -196,7 +217,7 @@ def run_ray(
         remote = ray.remote(max_calls=1, num_cpus=1)(_ray_row)
         pending = deque(enumerate(seeds))
         running: dict[Any, tuple[int, int]] = {}
-        rows: list[Row | None] = [None] * len(seeds)
+        collected = Collected(len(seeds)) if into is None else into
         try:
             while pending or running:
                 while pending and len(running) < limit:
@@ -216,7 +237,7 @@ def run_ray(
                                 "(its compiled fingerprint differs): every node needs the "
                                 "same operation, scene and robot files"
                             )
-                    rows[index] = row
+                    collected.add(index, row)
                     if on_row is not None:
                         on_row(row)
                 if on_tick is not None:
@@ -227,4 +248,4 @@ def run_ray(
     finally:
         if started:
             ray.shutdown()
-    return [row for row in rows if row is not None]
+    return collected.rows()

@@ -6,7 +6,8 @@ from pathlib import Path
 
 import typer.main
 
-from r2op.cli import ExitCode, app
+from r2op.cli import app
+from r2op.codes import ExitCode
 
 PAGE = Path(__file__).resolve().parents[2] / "docs" / "cli.md"
 

@@ -15,8 +15,8 @@ import pytest
 from cli_helpers import r2op_command
 
 import r2op
-from r2op.check.rules import INTERNAL, RULES
-from r2op.language.codes import CODES
+from r2op.check.rules import RULES
+from r2op.codes import INTERNAL_ERROR, LANGUAGE
 
 REPO = Path(__file__).resolve().parents[2]
 CORPUS = REPO / "tests" / "corpus" / "invalid"
@@ -85,7 +85,7 @@ def test_the_driver_lists_every_code_of_the_rule_registry(
     ids = [rule["id"] for rule in rules]
     assert len(ids) == len(set(ids))
     assert ids[: len(RULES)] == [rule.code for rule in RULES]  # the registry's order
-    assert set(ids) == {r.code for r in RULES} | {INTERNAL} | set(CODES)
+    assert set(ids) == {r.code for r in RULES} | {INTERNAL_ERROR} | set(LANGUAGE)
     for rule, registered in zip(rules, RULES, strict=False):
         assert rule["name"] == registered.name
         assert rule["shortDescription"]["text"] == registered.summary

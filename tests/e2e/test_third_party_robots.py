@@ -17,7 +17,7 @@ import pinocchio as pin
 import pytest
 
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume, violations
-from r2op.plan.planner import PlannerOptions, PlanningProblem, plan
+from r2op.plan.planner import PlanningOptions, PlanningProblem, plan
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import Robot
 from tests.unit.plan.test_kernel import frames_agree
@@ -96,7 +96,7 @@ def _moved(kin: Kinematics, link: str, shift: list[float]) -> PoseConstraint:
     )
 
 
-def _check(problem: PlanningProblem, options: PlannerOptions) -> None:
+def _check(problem: PlanningProblem, options: PlanningOptions) -> None:
     """It plans; every sample keeps the path stack (reference maths), the end meets the goal."""
     result = plan(problem, options)
     assert result.status == "ok", result.message
@@ -148,7 +148,7 @@ def test_panda_moves_its_hand_sideways_holding_it_level(panda: Robot) -> None:
         goal_globals=(level, _moved(kin, "panda_hand", [0.0, 0.25, 0.0])),
         name="panda sideways",
     )
-    _check(problem, PlannerOptions(seed=3))
+    _check(problem, PlanningOptions(seed=3))
 
 
 def test_talos_reaches_forward_on_both_soles_with_its_torso_upright(talos: Robot) -> None:
@@ -182,4 +182,4 @@ def test_talos_reaches_forward_on_both_soles_with_its_torso_upright(talos: Robot
         goal_globals=(*soles, upright, _moved(kin, "gripper_right_base_link", [0.15, 0.0, 0.0])),
         name="talos reach",
     )
-    _check(problem, PlannerOptions(seed=2))
+    _check(problem, PlanningOptions(seed=2))

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from r2op.analysis import stacks
-from r2op.analysis.stacks import SubtaskConstraints, collect
+from r2op.analysis.entries import SubtaskConstraints
+from r2op.analysis.stacks import collect
 from r2op.analysis.volumes import Solid, disjoint, inside, point_outside
 from r2op.language.load import load_operation
 from r2op.language.models import SphereVolume
@@ -90,10 +90,6 @@ def test_collect_on_a_failed_load_is_empty(robot: RobotFolder, tmp_path: Path) -
     path = tmp_path / "bad.yaml"
     path.write_text("version: 1\n")
     assert collect(load_operation(path), robot) == ([], [])
-
-
-def test_codes_are_distinct() -> None:
-    assert len(set(stacks.CODES)) == len(stacks.CODES)
 
 
 BOX = Solid("box", (0.1, 0.1, 0.1))

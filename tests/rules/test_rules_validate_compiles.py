@@ -24,6 +24,7 @@ from hypothesis import strategies as st
 from r2op.check.validate import validate_files
 from r2op.compile.compiler import compile_report
 from r2op.diagnostics import Severity
+from r2op.language.models import DockAction
 
 REPO = Path(__file__).resolve().parents[2]
 SOURCES = [
@@ -153,7 +154,7 @@ def test_what_validates_compiles(which: int, mutations: list[tuple[str, int, int
     # what the planner and the runner refuse without a search, validate refused already
     compiled = result.compiled.subtasks
     assert all(s.root is None or s.root.reason != "ungrounded" for s in compiled)  # R208
-    docks = [s.index for s in compiled if s.action is not None and "dock" in s.action]
+    docks = [s.index for s in compiled if isinstance(s.action, DockAction)]
     assert all(any(s.kind == "motion" for s in compiled[:i]) for i in docks)  # R308
     attach = result.compiled.operation.start.attach
     if attach is not None:  # R306, R307: the start holds on to an object without waypoints

@@ -8,7 +8,7 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[2] / "r2op"
 LAYERS = (
-    ("errors",),
+    ("errors", "codes"),
     ("diagnostics", "outputs", "tables", "progress"),
     ("robot",),
     ("language",),

@@ -1,11 +1,14 @@
 """The validator's rules: one module each, with a stable code, a name and a generator.
 
-Every rule module defines ``CODE``, ``NAME``, ``SEVERITY``, ``NEEDS_ROBOT`` and
-``check(ctx) -> Iterator[Diagnostic]``; its docstring's first line is its summary, and its
-``Passing:`` and ``Failing:`` blocks are complete operations that ``docs/rules.md`` shows and
-``tests/rules/test_rules_docs.py`` runs. The constraint rules (``R2xx``, ``R301``, ``R302``)
-only show the diagnostics of :mod:`r2op.analysis.stacks`, the analysis the compiler uses too
-(the grounding rule ``R208`` among them: what the compiler would refuse, validate reports).
+Every rule module defines ``CODE`` (a code of :mod:`r2op.codes`, which also gives its name),
+``SEVERITY``, ``NEEDS_ROBOT`` and ``check(ctx) -> Iterator[Diagnostic]``, and a rule that
+reads only the YAML as written also ``SOURCE_CHECK(*trees)`` (a check of
+:mod:`r2op.check.units`, which ``r2op validate`` runs on scene files too); its docstring's
+first line is its summary, and its ``Passing:`` and ``Failing:`` blocks are complete
+operations that ``docs/rules.md`` shows and ``tests/rules/test_rules_docs.py`` runs. The
+constraint rules (``R2xx``, ``R301``, ``R302``) only show the diagnostics of
+:mod:`r2op.analysis.stacks`, the analysis the compiler uses too (the grounding rule ``R208``
+among them: what the compiler would refuse, validate reports).
 
 A rule that raises is a bug of r2op: :func:`run_rules` turns the exception into an ``X001``
 diagnostic asking for a report, unless ``R2OP_RAISE_INTERNAL=1`` is set (the test suite sets
@@ -22,6 +25,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from types import ModuleType
 
+from r2op import codes
 from r2op.check.context import Context
 from r2op.check.rules import (
     acm_unmatched,
@@ -59,11 +63,9 @@ from r2op.check.rules import (
     unreachable_goal,
 )
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.language.source import SourceTree
 
-__all__ = ["INTERNAL", "RULES", "Rule", "rule", "run_rules"]
-
-INTERNAL = "X001"
-"""The code of a rule that crashed: a bug of r2op, never of the operation."""
+__all__ = ["RULES", "Rule", "rule", "run_rules"]
 
 
 @dataclass(frozen=True)
@@ -80,6 +82,8 @@ class Rule:
         passing: A complete operation it accepts.
         failing: A complete operation it reports.
         check: The generator of its diagnostics.
+        source_check: Its check of source trees alone, for a rule that reads only the YAML
+            as written (run on scene files too); None for the others.
     """
 
     code: str
@@ -91,6 +95,7 @@ class Rule:
     passing: str
     failing: str
     check: Callable[[Context], Iterable[Diagnostic]]
+    source_check: Callable[[SourceTree | None], Iterable[Diagnostic]] | None = None
 
     @classmethod
     def from_module(cls, module: ModuleType) -> Rule:
@@ -101,7 +106,7 @@ class Rule:
         summary, _, description = head.strip().partition("\n")
         return cls(
             code=module.CODE,
-            name=module.NAME,
+            name=codes.NAMES[module.CODE],
             severity=module.SEVERITY,
             needs_robot=module.NEEDS_ROBOT,
             summary=summary.strip(),
@@ -109,6 +114,7 @@ class Rule:
             passing=textwrap.dedent(passing.strip("\n")).strip() + "\n",
             failing=textwrap.dedent(failing.strip("\n")).strip() + "\n",
             check=module.check,
+            source_check=getattr(module, "SOURCE_CHECK", None),
         )
 
 
@@ -187,7 +193,7 @@ def run_rules(ctx: Context, *, raise_internal: bool | None = None) -> list[Diagn
             where = traceback.extract_tb(error.__traceback__)[-1]
             found.append(
                 Diagnostic(
-                    INTERNAL,
+                    codes.INTERNAL_ERROR,
                     Severity.ERROR,
                     f"internal error in rule {r.code} ({r.name}): {type(error).__name__}: {error}",
                     ctx.span(()) if ctx.load.source is not None else None,

@@ -36,12 +36,13 @@ from __future__ import annotations
 import fnmatch
 from collections.abc import Iterator
 
-from r2op.check.context import Context, object_path, suggestion
+from r2op import codes
+from r2op.check.context import Context, object_path
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.errors import did_you_mean
 from r2op.language.source import PathElement
 
-CODE = "R108"
-NAME = "acm-pattern-unmatched"
+CODE = codes.ACM_PATTERN_UNMATCHED
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 
@@ -66,7 +67,7 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
     for pattern, path in _patterns(ctx):
         if any(fnmatch.fnmatchcase(body, pattern) for body in bodies):
             continue
-        hint = suggestion(pattern, bodies) or "patterns match robot links and scene objects"
+        hint = did_you_mean(pattern, bodies) or "patterns match robot links and scene objects"
         yield ctx.diagnostic(
             CODE, SEVERITY, f"ACM pattern `{pattern}` matches no link or object", path, hint
         )

@@ -33,16 +33,17 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check import units
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = units.BELOW_RESOLUTION
-NAME = "below-resolution"
+CODE = codes.BELOW_RESOLUTION
 SEVERITY = Severity.WARNING
 NEEDS_ROBOT = False
+SOURCE_CHECK = units.below_resolution
 
 
 def check(ctx: Context) -> Iterator[Diagnostic]:
     """Tolerances and volumes below the projection's resolution."""
-    return units.below_resolution(ctx.load.source, ctx.load.scene_source)
+    return SOURCE_CHECK(ctx.load.source, ctx.load.scene_source)

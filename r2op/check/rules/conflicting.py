@@ -30,12 +30,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.analysis import stacks
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = stacks.CONFLICTING
-NAME = "conflicting-constraints"
+CODE = codes.CONFLICTING_CONSTRAINTS
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 

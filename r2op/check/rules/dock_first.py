@@ -36,31 +36,27 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
+from r2op.analysis.sequencing import docks_before_motion
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
-from r2op.language.models import DockAction
 
-CODE = "R308"
-NAME = "dock-first"
+CODE = codes.DOCK_FIRST
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = False
 
 
 def check(ctx: Context) -> Iterator[Diagnostic]:
     """Docks that no motion subtask precedes."""
-    for i, subtask in enumerate(ctx.operation.subtasks):
-        action = subtask.action
-        if action is None:
-            return  # a motion: every later dock has one before it
-        if not isinstance(action, DockAction):
-            continue
+    subtasks = ctx.operation.subtasks
+    for i, action in docks_before_motion(subtasks):
         obj = ctx.objects.get(action.onto)
         above = f"`{action.onto}/above`" if obj is not None and "above" in obj.frames else None
         where = above or f"a frame just above `{action.onto}`"
         yield ctx.diagnostic(
             CODE,
             SEVERITY,
-            f"dock `{subtask.name}` comes before any motion subtask: there is no stance for "
+            f"dock `{subtasks[i].name}` comes before any motion subtask: there is no stance for "
             "its descent onto the handrail",
             ("subtasks", i, "action", "dock"),
             f"add a motion subtask before it that brings `{action.dock}` to {where}",

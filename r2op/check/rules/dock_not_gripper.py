@@ -30,13 +30,13 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.analysis.stacks import resolve_effector
+from r2op import codes
+from r2op.analysis.sequencing import resolve_effector
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 from r2op.language.models import DockAction
 
-CODE = "R304"
-NAME = "dock-not-gripper"
+CODE = codes.DOCK_NOT_GRIPPER
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 

@@ -34,12 +34,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.analysis import stacks
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = stacks.DUPLICATE
-NAME = "duplicate-constraint"
+CODE = codes.DUPLICATE_CONSTRAINT
 SEVERITY = Severity.WARNING
 NEEDS_ROBOT = True
 

@@ -32,11 +32,11 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = "R305"
-NAME = "empty-constraint"
+CODE = codes.EMPTY_CONSTRAINT
 SEVERITY = Severity.WARNING
 NEEDS_ROBOT = False
 

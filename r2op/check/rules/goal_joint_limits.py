@@ -21,12 +21,12 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check.context import Context
 from r2op.check.rules.start_joint_limits import out_of_limits
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = "R402"
-NAME = "goal-joint-limits"
+CODE = codes.GOAL_JOINT_LIMITS
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 

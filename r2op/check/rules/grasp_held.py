@@ -28,12 +28,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.analysis import stacks
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = stacks.GRASP_HELD
-NAME = "grasp-already-held"
+CODE = codes.GRASP_ALREADY_HELD
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 

@@ -41,19 +41,19 @@ import os
 from collections.abc import Iterator
 from pathlib import Path
 
+from r2op import codes
 from r2op.check.context import Context, frame_references
 from r2op.check.rules.unknown_object import action_uses
 from r2op.diagnostics import Diagnostic, Severity, Span
 from r2op.language.load import is_scene
-from r2op.language.source import Limits, LocatedMapping, read_yaml
+from r2op.language.source import LocatedMapping, YamlLimits, read_yaml
 
-CODE = "R109"
-NAME = "missing-scene"
+CODE = codes.MISSING_SCENE
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 
 _MOST_FILES = 40  # scene files looked at for the hint
-_LIMITS = Limits(max_bytes=1024 * 1024)
+_LIMITS = YamlLimits(max_bytes=1024 * 1024)
 
 
 def check(ctx: Context) -> Iterator[Diagnostic]:

@@ -29,12 +29,12 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 from r2op.language.models import Constraint
 
-CODE = "R303"
-NAME = "no-motion"
+CODE = codes.NO_MOTION
 SEVERITY = Severity.WARNING
 NEEDS_ROBOT = False
 

@@ -35,12 +35,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.analysis import stacks
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = stacks.OVER_CONSTRAINED_CHAIN
-NAME = "over-constrained-chain"
+CODE = codes.OVER_CONSTRAINED_CHAIN
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 

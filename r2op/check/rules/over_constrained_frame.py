@@ -32,12 +32,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.analysis import stacks
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = stacks.OVER_CONSTRAINED_FRAME
-NAME = "over-constrained-frame"
+CODE = codes.OVER_CONSTRAINED_FRAME
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 

@@ -29,16 +29,17 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check import units
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = units.LARGE_ANGLE
-NAME = "rpy-in-degrees"
+CODE = codes.RPY_IN_DEGREES
 SEVERITY = Severity.WARNING
 NEEDS_ROBOT = False
+SOURCE_CHECK = units.large_angles
 
 
 def check(ctx: Context) -> Iterator[Diagnostic]:
     """`rpy` angles beyond a full turn, in the operation and its scene file."""
-    return units.large_angles(ctx.load.source, ctx.load.scene_source)
+    return SOURCE_CHECK(ctx.load.source, ctx.load.scene_source)

@@ -37,11 +37,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = "R306"
-NAME = "start-attach-movable"
+CODE = codes.START_ATTACH_MOVABLE
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = False
 
@@ -53,9 +53,9 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
         return
     name = attach.to.partition("/")[0]
     obj = ctx.objects.get(name)
-    if obj is None or not obj.waypoints:
+    if obj is None or not obj.movable:
         return
-    fixed = sorted(n for n, o in ctx.objects.items() if not o.waypoints)
+    fixed = sorted(n for n, o in ctx.objects.items() if not o.movable)
     listed = ", ".join(f"`{n}`" for n in fixed[:5]) or "none in this scene"
     yield ctx.diagnostic(
         CODE,

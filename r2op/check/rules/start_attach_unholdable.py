@@ -32,11 +32,12 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.check.context import WORLD, Context
+from r2op import codes
+from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.robot.graph import WORLD
 
-CODE = "R307"
-NAME = "start-attach-unholdable"
+CODE = codes.START_ATTACH_UNHOLDABLE
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = False
 
@@ -52,7 +53,7 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
         what = f"`{attach.to}` is a link of the robot, which cannot hold itself"
     else:
         return
-    holdable = sorted(n for n, o in ctx.objects.items() if not o.waypoints)
+    holdable = sorted(n for n, o in ctx.objects.items() if not o.movable)
     frames = [f"`{n}/grasp`" if "grasp" in ctx.objects[n].frames else f"`{n}`" for n in holdable]
     listed = f" (here: {', '.join(frames[:4])})" if frames else ""
     yield ctx.diagnostic(

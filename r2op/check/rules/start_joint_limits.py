@@ -23,12 +23,12 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check.context import Context
 from r2op.check.rules.unknown_joint import joint_values
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = "R401"
-NAME = "start-joint-limits"
+CODE = codes.START_JOINT_LIMITS
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 

@@ -38,14 +38,14 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.analysis.geometry import Transform, compose, inverse, pose_transform, rotate, transpose
 from r2op.analysis.volumes import point_outside
 from r2op.check.context import Context, start_kinematics
 from r2op.diagnostics import Diagnostic, Severity
 from r2op.language.models import Pose
 
-CODE = "R403"
-NAME = "start-violates-path"
+CODE = codes.START_VIOLATES_PATH
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 _TOLERANCE = 1e-6  # [m]

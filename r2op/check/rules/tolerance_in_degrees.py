@@ -33,16 +33,17 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check import units
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = units.LARGE_TOLERANCE
-NAME = "tolerance-in-degrees"
+CODE = codes.TOLERANCE_IN_DEGREES
 SEVERITY = Severity.WARNING
 NEEDS_ROBOT = False
+SOURCE_CHECK = units.large_tolerances
 
 
 def check(ctx: Context) -> Iterator[Diagnostic]:
     """Tolerances above π/2 rad, in the operation and its scene file."""
-    return units.large_tolerances(ctx.load.source, ctx.load.scene_source)
+    return SOURCE_CHECK(ctx.load.source, ctx.load.scene_source)

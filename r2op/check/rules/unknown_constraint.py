@@ -31,11 +31,12 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.check.context import Context, suggestion
+from r2op import codes
+from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.errors import did_you_mean
 
-CODE = "R102"
-NAME = "unknown-constraint"
+CODE = codes.UNKNOWN_CONSTRAINT
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = False
 
@@ -46,5 +47,5 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
     for name, path in ctx.references():
         if name not in defined:
             listed = ", ".join(f"`{n}`" for n in defined) or "none are defined"
-            hint = suggestion(name, defined) or f"named constraints: {listed}"
+            hint = did_you_mean(name, defined) or f"named constraints: {listed}"
             yield ctx.diagnostic(CODE, SEVERITY, f"unknown constraint `{name}`", path, hint)

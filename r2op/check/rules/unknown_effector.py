@@ -25,13 +25,14 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.analysis.stacks import resolve_effector
-from r2op.check.context import Context, suggestion
+from r2op import codes
+from r2op.analysis.sequencing import resolve_effector
+from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.errors import did_you_mean
 from r2op.language.models import DockAction, GraspAction, GripperAction
 
-CODE = "R107"
-NAME = "unknown-effector"
+CODE = codes.UNKNOWN_EFFECTOR
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 
@@ -49,7 +50,7 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
                 SEVERITY,
                 f"unknown link `{action.grasp}`",
                 ("subtasks", i, "action", "grasp"),
-                suggestion(action.grasp, ctx.links) or "grasp with a robot link",
+                did_you_mean(action.grasp, ctx.links) or "grasp with a robot link",
             )
         elif isinstance(action, GripperAction | DockAction):
             key = "gripper" if isinstance(action, GripperAction) else "dock"
@@ -64,5 +65,5 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
                 SEVERITY,
                 f"`{name}` is not an end effector of {ctx.robot.name}",
                 ("subtasks", i, "action", key),
-                suggestion(name, names) or f"end effectors: {listed}",
+                did_you_mean(name, names) or f"end effectors: {listed}",
             )

@@ -38,14 +38,16 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping
 
-from r2op.check.context import WORLD, Context, frame_references, object_path, suggestion
+from r2op import codes
+from r2op.check.context import Context, frame_references, object_path
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.errors import did_you_mean
 from r2op.language.load import LoadResult
 from r2op.language.models import SceneObject
 from r2op.language.source import PathElement
+from r2op.robot.graph import WORLD
 
-CODE = "R101"
-NAME = "unknown-frame"
+CODE = codes.UNKNOWN_FRAME
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 
@@ -61,7 +63,7 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
         head, slash, rest = name.partition("/")
         if not link_only and slash and head in ctx.objects:
             frames = ctx.objects[head].frames
-            hint = suggestion(rest, frames) or (
+            hint = did_you_mean(rest, frames) or (
                 f"object `{head}` has frames: {', '.join(sorted(frames))}"
                 if frames
                 else f"object `{head}` defines no `frames:`"
@@ -70,7 +72,7 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
         elif link_only or slash or head in ctx.robot_prefixes:
             pool = ctx.links if link_only else {*ctx.links, WORLD, *ctx.objects, *ctx.object_frames}
             robot = ctx.robot.name if ctx.robot is not None else "the robot"
-            hint = suggestion(name, pool) or f"`r2op robot frames {robot}` lists the frames"
+            hint = did_you_mean(name, pool) or f"`r2op robot frames {robot}` lists the frames"
             message = f"unknown {'link' if link_only else 'frame'} `{name}`"
         else:
             continue  # a bare name: unknown-object (R106)
@@ -100,7 +102,7 @@ def waypoint_frames(
                 if (slash and head == name) or not slash:
                     if frame in obj.frames:
                         continue
-                    hint = suggestion(frame, obj.frames) or (
+                    hint = did_you_mean(frame, obj.frames) or (
                         f"object `{name}` has frames: {', '.join(sorted(obj.frames))}"
                         if obj.frames
                         else f"object `{name}` defines no `frames:`"

@@ -23,13 +23,14 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.check.context import Context, suggestion
+from r2op import codes
+from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.errors import did_you_mean
 from r2op.language.models import JointsGoal
 from r2op.language.source import PathElement
 
-CODE = "R104"
-NAME = "unknown-joint"
+CODE = codes.UNKNOWN_JOINT
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 
@@ -48,7 +49,7 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
     """Unknown joint names."""
     for name, _, path in joint_values(ctx):
         if name not in ctx.joints:
-            hint = suggestion(name, ctx.joints) or "`r2op robot show` lists the joints"
+            hint = did_you_mean(name, ctx.joints) or "`r2op robot show` lists the joints"
             yield ctx.diagnostic(
                 CODE, SEVERITY, f"unknown joint `{name}`", ctx.span(path, key=True), hint
             )

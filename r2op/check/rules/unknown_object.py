@@ -30,13 +30,15 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.check.context import WORLD, Context, frame_references, suggestion
+from r2op import codes
+from r2op.check.context import Context, frame_references
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.errors import did_you_mean
 from r2op.language.models import DockAction, GraspAction, ReleaseAction, WaypointsGoal
 from r2op.language.source import PathElement
+from r2op.robot.graph import WORLD
 
-CODE = "R106"
-NAME = "unknown-object"
+CODE = codes.UNKNOWN_OBJECT
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 
@@ -71,5 +73,5 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
         if name == WORLD or ctx.scene_missing(name):
             continue
         listed = ", ".join(f"`{o}`" for o in sorted(ctx.objects)) or "none"
-        hint = suggestion(name, ctx.objects) or f"objects in the scene: {listed}"
+        hint = did_you_mean(name, ctx.objects) or f"objects in the scene: {listed}"
         yield ctx.diagnostic(CODE, SEVERITY, f"object `{name}` is not in the scene", path, hint)

@@ -23,13 +23,14 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.check.context import Context, suggestion
+from r2op import codes
+from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.errors import did_you_mean
 from r2op.language.models import PoseGoal
 from r2op.language.source import PathElement
 
-CODE = "R103"
-NAME = "unknown-pose"
+CODE = codes.UNKNOWN_POSE
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 
@@ -47,7 +48,7 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
     for name, path in uses:
         if name not in poses:
             listed = ", ".join(f"`{p}`" for p in poses) or "none"
-            hint = suggestion(name, poses) or f"poses of {ctx.robot.name}: {listed}"
+            hint = did_you_mean(name, poses) or f"poses of {ctx.robot.name}: {listed}"
             yield ctx.diagnostic(
                 CODE, SEVERITY, f"robot {ctx.robot.name} has no pose `{name}`", path, hint
             )

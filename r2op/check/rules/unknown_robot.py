@@ -24,11 +24,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+from r2op import codes
 from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
 
-CODE = "R001"
-NAME = "unknown-robot"
+CODE = codes.UNKNOWN_ROBOT
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = False
 

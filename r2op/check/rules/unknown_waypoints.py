@@ -35,12 +35,13 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from r2op.check.context import Context, suggestion
+from r2op import codes
+from r2op.check.context import Context
 from r2op.diagnostics import Diagnostic, Severity
+from r2op.errors import did_you_mean
 from r2op.language.models import WaypointsGoal
 
-CODE = "R105"
-NAME = "unknown-waypoints"
+CODE = codes.UNKNOWN_WAYPOINTS
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = False
 
@@ -54,7 +55,7 @@ def check(ctx: Context) -> Iterator[Diagnostic]:
         sets = ctx.objects[goal.object_name].waypoints
         if goal.set_name not in sets:
             listed = ", ".join(f"`{s}`" for s in sets) or "none"
-            hint = suggestion(goal.set_name, sets) or f"its waypoint sets: {listed}"
+            hint = did_you_mean(goal.set_name, sets) or f"its waypoint sets: {listed}"
             yield ctx.diagnostic(
                 CODE,
                 SEVERITY,

@@ -46,6 +46,8 @@ import math
 from collections.abc import Iterator
 from dataclasses import dataclass
 
+from r2op import codes
+from r2op.analysis.entries import ConstraintEntry, SubtaskConstraints
 from r2op.analysis.geometry import (
     IDENTITY_ROT,
     Transform,
@@ -55,15 +57,13 @@ from r2op.analysis.geometry import (
     norm,
     pose_transform,
 )
-from r2op.analysis.stacks import ConstraintEntry, SubtaskConstraints
 from r2op.analysis.volumes import bounding_radius
 from r2op.check.context import Context, start_kinematics
 from r2op.check.reach import Reach, ReachBall
 from r2op.diagnostics import Diagnostic, Severity
 from r2op.language.models import Pose
 
-CODE = "R501"
-NAME = "unreachable-goal"
+CODE = codes.UNREACHABLE_GOAL
 SEVERITY = Severity.ERROR
 NEEDS_ROBOT = True
 

@@ -12,7 +12,10 @@ are ``{"sec", "nsec"}`` on the simulation clock.
 from __future__ import annotations
 
 import json
-from typing import Any
+from typing import Any, get_args
+
+from r2op.run.backend import FaultKind
+from r2op.run.messages import SubtaskEvent, SubtaskStatus
 
 Schema = dict[str, Any]
 DIALECT = "https://json-schema.org/draft/2020-12/schema"
@@ -175,19 +178,8 @@ SUBTASK = _root(
             "timestamp": TIME,
             "subtask": {"type": "string"},
             "index": {"type": "integer", "minimum": -1},
-            "event": {"enum": ["start", "end", "run_end"]},
-            "status": {
-                "enum": [
-                    "running",
-                    "ok",
-                    "violated",
-                    "planning_failed",
-                    "fault",
-                    "skipped",
-                    "interrupted",
-                    "error",
-                ]
-            },
+            "event": {"enum": list(get_args(SubtaskEvent))},
+            "status": {"enum": list(get_args(SubtaskStatus))},
             "message": {"type": "string"},
             "duration": {"type": "number", "minimum": 0, "description": "[s]"},
         }
@@ -236,18 +228,7 @@ FAULT = _root(
     _object(
         {
             "timestamp": TIME,
-            "kind": {
-                "enum": [
-                    "safety",
-                    "collision",
-                    "limit",
-                    "grasp",
-                    "hold",
-                    "start",
-                    "monitor",
-                    "constraint",
-                ]
-            },
+            "kind": {"enum": list(get_args(FaultKind))},
             "message": {"type": "string"},
             "time": {"type": "number", "description": "[s]"},
             "subtask": {"type": "string"},

@@ -76,3 +76,17 @@ def test_planar_arm_tip_goal_is_rooted_at_its_base() -> None:
     planar = RobotFolder.read("planar3")
     choice = choose_root(planar.graph, planar.torso, moved=["tip"], constrained=[], held=[])
     assert (choice.root, choice.joints) == ("base", ("joint1", "joint2", "joint3"))
+
+
+def test_the_choice_is_memoised_until_the_graph_changes() -> None:
+    """The same arguments give the same (shared) choice; a changed graph chooses again."""
+    from r2op.robot.graph import Edge
+
+    graph = RobotFolder.read("planar3").graph.copy()
+    first = choose_root(graph, "base", moved=["tip"], constrained=(f for f in ["tip"]), held=[])
+    again = choose_root(graph, "base", moved=("tip",), constrained=["tip"], held=())
+    assert again is first
+    assert first.joints == ("joint1", "joint2", "joint3")
+    graph.add_edge(Edge("link2", "link3", "joint3", moves=False))  # joint3 now rigid
+    changed = choose_root(graph, "base", moved=["tip"], constrained=["tip"], held=[])
+    assert changed.joints == ("joint1", "joint2")

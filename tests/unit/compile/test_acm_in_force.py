@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from r2op.compile.compiler import _extended
-from r2op.robot.acm import AllowedCollisionMatrix, Rule
+from r2op.robot.acm import AllowedCollisionMatrix, ContactRule
 
 NAMES = ["r2/right_palm", "r2/right_index_1", "r2/left_palm", "ctb", "handrail_1"]
 PATTERNS = ["r2/right_*", "r2/*", "ctb", "handrail_*", "r2/right_palm", "*"]
@@ -19,7 +19,7 @@ rules = st.lists(
 
 
 def _matrix(acm: list[tuple[str, str, str, str]]) -> AllowedCollisionMatrix:
-    return AllowedCollisionMatrix((), [Rule(a, b, kind == "allow") for kind, a, b, _ in acm])
+    return AllowedCollisionMatrix((), [ContactRule(a, b, kind == "allow") for kind, a, b, _ in acm])
 
 
 @settings(max_examples=300, deadline=None)

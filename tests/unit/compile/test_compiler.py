@@ -12,7 +12,8 @@ import pytest
 import yaml
 
 from r2op.check.validate import validate_file
-from r2op.compile.compiler import UNGROUNDED, CompiledOperation, compile_file
+from r2op.codes import UNGROUNDED
+from r2op.compile.compiler import CompiledOperation, compile_file
 from r2op.compile.output import to_json, to_yaml
 
 REPO = Path(__file__).resolve().parents[3]

@@ -12,10 +12,10 @@ import yaml
 from r2op.diagnostics import Span
 from r2op.language import source
 from r2op.language.source import (
-    Limits,
     LocatedMapping,
     LocatedScalar,
     LocatedSequence,
+    YamlLimits,
     parse_yaml,
     read_yaml,
 )
@@ -31,7 +31,7 @@ def loader(request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch) -> I
     yield request.param
 
 
-def problems(text: str | bytes, limits: Limits | None = None) -> list[tuple[int, int, str]]:
+def problems(text: str | bytes, limits: YamlLimits | None = None) -> list[tuple[int, int, str]]:
     """(line, column, code) of every diagnostic, yamllint style."""
     result = parse_yaml(text, "t.yaml", limits=limits)
     return [
@@ -189,14 +189,14 @@ def test_billion_laughs_is_refused_at_the_node_limit() -> None:
 
 def test_node_limit_counts_the_nodes_aliases_add() -> None:
     text = "a: &a [1, 2, 3]\nb: [*a, *a]\n"  # each alias adds the anchor's 4 nodes
-    assert problems(text, Limits(max_alias_nodes=8)) == []
-    assert [c for *_, c in problems(text, Limits(max_alias_nodes=7))] == ["Y004"]
+    assert problems(text, YamlLimits(max_alias_nodes=8)) == []
+    assert [c for *_, c in problems(text, YamlLimits(max_alias_nodes=7))] == ["Y004"]
 
 
 def test_a_large_document_without_aliases_is_limited_by_its_size_only() -> None:
     subtask = "  - {name: s%d, goal: {pose: stow}}\n"
     text = "subtasks:\n" + "".join(subtask % k for k in range(10_000))  # ~40,000 nodes
-    assert problems(text, Limits(max_alias_nodes=10)) == []
+    assert problems(text, YamlLimits(max_alias_nodes=10)) == []
 
 
 def test_recursive_alias_is_refused() -> None:
@@ -295,7 +295,7 @@ def test_syntax_error_hint_names_the_context() -> None:
 
 
 def test_byte_limit() -> None:
-    assert problems("a: 1\n" * 10, Limits(max_bytes=20)) == [(1, 1, "Y004")]
+    assert problems("a: 1\n" * 10, YamlLimits(max_bytes=20)) == [(1, 1, "Y004")]
 
 
 def test_read_yaml_reads_files_and_reports_unreadable_ones(tmp_path: Path) -> None:

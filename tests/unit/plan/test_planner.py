@@ -14,7 +14,7 @@ import pytest
 
 from benchmarks.planning import WAIST, argos_step, carry, right_palm, tilted
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
-from r2op.plan.planner import PlannerOptions, PlanningProblem, PlanResult, plan
+from r2op.plan.planner import PlanningOptions, PlanningProblem, PlanResult, plan
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import BASE_NQ, Robot
 
@@ -120,7 +120,7 @@ def _check_trajectory(problem: PlanningProblem, result: PlanResult, rate: float 
 
 def test_plans_with_a_path_constraint(planar3: Robot) -> None:
     problem = replace(_planar_problem(planar3), is_valid=None)
-    result = plan(problem, PlannerOptions(seed=1))
+    result = plan(problem, PlanningOptions(seed=1))
     _check_trajectory(problem, result)  # the heading holds on every sample
     headings = result.trajectory.q[:, BASE_NQ:].sum(axis=1)  # type: ignore[union-attr]
     assert np.all(np.abs(headings - problem.start[BASE_NQ:].sum()) <= 0.05 + 1e-4)
@@ -129,7 +129,7 @@ def test_plans_with_a_path_constraint(planar3: Robot) -> None:
 def test_plans_around_a_box(planar3: Robot) -> None:
     problem = _planar_problem(planar3, heading=False)
     assert _free(problem.start)
-    result = plan(problem, PlannerOptions(seed=1))
+    result = plan(problem, PlanningOptions(seed=1))
     _check_trajectory(problem, result)
     # the straight joint-space line hits the box: the path had to go around it
     straight = np.linspace(problem.start, result.waypoints[-1], 50)
@@ -149,8 +149,8 @@ def test_samples_are_checked_for_collisions_at_the_spacing(planar3: Robot) -> No
     ``sample_spacing`` from a checked configuration (0 = every one). Either way every sample
     is collision-free."""
     problem = _planar_problem(planar3, heading=False)
-    spaced = plan(problem, PlannerOptions(seed=1))
-    every = plan(problem, PlannerOptions(seed=1, sample_spacing=0.0))
+    spaced = plan(problem, PlanningOptions(seed=1))
+    every = plan(problem, PlanningOptions(seed=1, sample_spacing=0.0))
     for result in (spaced, every):
         _check_trajectory(problem, result)
     assert every.stats.collision_checks == every.stats.samples_checked
@@ -176,7 +176,7 @@ def test_a_shortcut_through_the_box_is_made_again_at_the_fine_step(
 
     monkeypatch.setattr(finish_module, "shortcut", coarse_misses_the_box)
     problem = _planar_problem(planar3, heading=False)
-    result = plan(problem, PlannerOptions(seed=1))
+    result = plan(problem, PlanningOptions(seed=1))
     _check_trajectory(problem, result)
     assert steps == [2.5, 1.0]
     straight = np.linspace(problem.start, result.waypoints[-1], 50)
@@ -207,11 +207,11 @@ def test_a_path_that_cannot_be_densified_is_searched_again(
     monkeypatch.setattr(planner_module.ompl_bridge, "search", counted_search)
     monkeypatch.setattr(finish_module, "densify", first_path_fails)
     problem = _planar_problem(planar3, heading=False)
-    result = plan(problem, PlannerOptions(seed=1))
+    result = plan(problem, PlanningOptions(seed=1))
     _check_trajectory(problem, result)
     assert len(searches) == 2
     searches.clear()
-    failed = plan(problem, PlannerOptions(seed=1, searches_after_gaps=0))
+    failed = plan(problem, PlanningOptions(seed=1, searches_after_gaps=0))
     assert failed.status == "failed" and "interpolation" in (failed.message or "")
     assert len(searches) == 1
 
@@ -219,7 +219,7 @@ def test_a_path_that_cannot_be_densified_is_searched_again(
 def test_start_in_collision_and_unreachable_goals_are_data(planar3: Robot) -> None:
     problem = _planar_problem(planar3, heading=False)
     blocked = replace(problem, start=planar3.configuration({"joint1": 0.1}))
-    result = plan(blocked, PlannerOptions())
+    result = plan(blocked, PlanningOptions())
     assert result.status == "start_invalid" and "collision" in (result.message or "")
     assert result.trajectory is None and result.waypoints.shape == (0, planar3.nq)
     target = np.eye(4)
@@ -228,7 +228,7 @@ def test_start_in_collision_and_unreachable_goals_are_data(planar3: Robot) -> No
         "far away", FrameRef("tip"), FrameRef.world(), target, PositionVolume.of_sphere(0.01)
     )
     unreachable = replace(problem, goal_globals=(*problem.path_globals, far))
-    result = plan(unreachable, PlannerOptions(goal_attempts=4))
+    result = plan(unreachable, PlanningOptions(goal_attempts=4))
     assert result.status == "no_goal"
     assert result.detail["failed_levels"] == {"far away": 4}
     assert "far away" in (result.message or "")
@@ -243,7 +243,7 @@ def _walled(problem: PlanningProblem) -> PlanningProblem:
 
 def test_a_walled_goal_stops_at_the_iteration_budget(planar3: Robot) -> None:
     problem = _walled(_planar_problem(planar3, heading=False))
-    options = PlannerOptions(search_iterations=400, searches_after_gaps=0, time_limit=1e6)
+    options = PlanningOptions(search_iterations=400, searches_after_gaps=0, time_limit=1e6)
     result = plan(problem, options)
     assert result.status == "timeout" and result.detail["tree_states"] > 2
     assert "budget of 400 iterations" in (result.message or "")
@@ -254,7 +254,7 @@ def test_a_walled_goal_stops_at_the_iteration_budget(planar3: Robot) -> None:
 
 def test_the_time_limit_is_a_safety_net_that_says_it_fired(planar3: Robot) -> None:
     problem = _walled(_planar_problem(planar3, heading=False))
-    result = plan(problem, PlannerOptions(search_iterations=10**9, time_limit=0.0))
+    result = plan(problem, PlanningOptions(search_iterations=10**9, time_limit=0.0))
     assert result.status == "timeout" and result.detail["time_limit_fired"]
     assert "time limit" in (result.message or "") and "safety net" in (result.message or "")
 
@@ -262,13 +262,13 @@ def test_the_time_limit_is_a_safety_net_that_says_it_fired(planar3: Robot) -> No
 def test_joint_goal_and_a_satisfied_goal(planar3: Robot) -> None:
     problem = _planar_problem(planar3, heading=False)
     joint_goal = replace(problem, goal_globals=(), joint_goal={"joint1": 1.2, "joint2": -1.0})
-    result = plan(joint_goal, PlannerOptions(seed=2))
+    result = plan(joint_goal, PlanningOptions(seed=2))
     _check_trajectory(joint_goal, result)
     end = result.trajectory.q[-1]  # type: ignore[union-attr]
     assert end[planar3.q_index("joint1")] == pytest.approx(1.2)
     assert end[planar3.q_index("joint2")] == pytest.approx(-1.0)
     here = replace(problem, goal_globals=problem.path_globals)
-    result = plan(here, PlannerOptions())
+    result = plan(here, PlanningOptions())
     assert result.status == "ok" and len(result.waypoints) == 1
     assert result.trajectory is not None and result.trajectory.duration == 0.0
 
@@ -283,24 +283,24 @@ def test_a_plan_does_not_depend_on_what_ran_before(planar3: Robot, r2: Robot) ->
     """Plan A, then B, then A again in one process: A's plans are byte-identical."""
     a = _planar_problem(planar3, heading=False)
     b = argos_step(r2)
-    first = _digest(plan(a, PlannerOptions(seed=4)))
-    _digest(plan(b, PlannerOptions(seed=9)))
-    _digest(plan(a, PlannerOptions(seed=5)))
-    assert _digest(plan(a, PlannerOptions(seed=4))) == first
+    first = _digest(plan(a, PlanningOptions(seed=4)))
+    _digest(plan(b, PlanningOptions(seed=9)))
+    _digest(plan(a, PlanningOptions(seed=5)))
+    assert _digest(plan(a, PlanningOptions(seed=4))) == first
 
 
 def test_a_start_in_collision_names_its_pairs_and_the_acm_line(r2: Robot) -> None:
-    from r2op.robot.collision import Box, CollisionWorld, SceneObject
+    from r2op.robot.collision import Box, CollisionObject, CollisionWorld
 
     problem = right_palm(r2)
     kin = Kinematics(r2)
     kin.update(problem.start)
-    crate = SceneObject("crate", kin.pose(WAIST), (Box((0.2, 0.2, 0.2)),))
+    crate = CollisionObject("crate", kin.pose(WAIST), (Box((0.2, 0.2, 0.2)),))
     world = CollisionWorld(r2, [crate])
     blocked = replace(
         problem, is_valid=lambda q: not world.in_collision(q), contacts=world.contacts
     )
-    result = plan(blocked, PlannerOptions())
+    result = plan(blocked, PlanningOptions())
     assert result.status == "start_invalid"
     assert result.message is not None and result.message.startswith("start is in collision: ")
     assert "crate" in result.message and " cm" in result.message
@@ -328,7 +328,7 @@ def test_goals_that_collide_name_the_pairs_hit_most(planar3: Robot) -> None:
         is_valid=lambda q: _free(q) and tip_clear(q),
         contacts=lambda q: [Contact("link3", "box", 0.01)],
     )
-    result = plan(blocked, PlannerOptions(goal_attempts=6))
+    result = plan(blocked, PlanningOptions(goal_attempts=6))
     assert result.status == "no_goal", result.message
     assert "6 solutions collided (most often link3–box ×6)" in (result.message or "")
     assert result.detail["collisions"] == {"link3–box": 6}
@@ -338,7 +338,7 @@ def test_goals_that_collide_name_the_pairs_hit_most(planar3: Robot) -> None:
 def digest(seed: int) -> str:
     """Hash of the waypoints of the planar3 problem (for the determinism test)."""
     problem = _planar_problem(Robot.load("planar3"), heading=False)
-    result = plan(problem, PlannerOptions(seed=seed))
+    result = plan(problem, PlanningOptions(seed=seed))
     assert result.status == "ok"
     return hashlib.sha256(result.waypoints.tobytes()).hexdigest()
 
@@ -368,7 +368,7 @@ def test_same_seed_same_plan_in_fresh_processes() -> None:
 @pytest.mark.parametrize("builder", [argos_step, right_palm, carry])
 def test_r2_subtasks(r2: Robot, builder: object) -> None:
     problem = builder(r2)  # type: ignore[operator]
-    result = plan(problem, PlannerOptions(seed=3))
+    result = plan(problem, PlanningOptions(seed=3))
     _check_trajectory(problem, result)
     kin = Kinematics(r2)
     kin.update(result.trajectory.q[-1])  # type: ignore[union-attr]
@@ -380,7 +380,7 @@ def test_r2_subtasks(r2: Robot, builder: object) -> None:
 
 def test_r2_tilted_argos_start_is_invalid(r2: Robot) -> None:
     problem = tilted(argos_step(r2), 0.02)
-    result = plan(problem, PlannerOptions())
+    result = plan(problem, PlanningOptions())
     assert result.status == "start_invalid"
     assert result.message is not None and "'argos'" in result.message
     assert result.detail["constraint"] == "argos"
@@ -389,7 +389,7 @@ def test_r2_tilted_argos_start_is_invalid(r2: Robot) -> None:
 
 def test_r2_tiny_start_violation_is_projected(r2: Robot) -> None:
     problem = tilted(argos_step(r2), 0.0055)  # 0.5 mrad beyond the ARGOS tolerance
-    result = plan(problem, PlannerOptions(seed=1))
+    result = plan(problem, PlanningOptions(seed=1))
     assert result.status == "ok", result.message
     assert 0 < result.detail["start_projected"] < 0.01
     assert result.trajectory is not None

@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
-from r2op.robot.acm import AllowedCollisionMatrix, Rule
+from r2op.robot.acm import AllowedCollisionMatrix, ContactRule
 from r2op.robot.description import DisabledPair
 
 NAMES = ["r2/left_palm", "r2/left_index_distal", "r2/right_palm", "r2/waist_center", "box", "rail"]
@@ -53,7 +53,7 @@ def test_matrices_are_immutable() -> None:
     base = AllowedCollisionMatrix()
     allowed = base.allow("box", "*")
     assert base.rules == ()
-    assert allowed.rules == (Rule("box", "*", True),)
+    assert allowed.rules == (ContactRule("box", "*", True),)
     assert not base.allowed("box", "rail")
 
 

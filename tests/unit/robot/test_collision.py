@@ -12,12 +12,13 @@ from r2op.robot.acm import AllowedCollisionMatrix
 from r2op.robot.collision import (
     Box,
     Capsule,
+    CollisionObject,
     CollisionWorld,
     CollisionWorldError,
     Cylinder,
     Mesh,
-    SceneObject,
     Sphere,
+    padded,
 )
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import Robot
@@ -60,8 +61,8 @@ def _palm_centre(r2: Robot, q: np.ndarray) -> np.ndarray:
     return centre
 
 
-def _box_at(name: str, position: np.ndarray, side: float = 0.04) -> SceneObject:
-    return SceneObject(name, _at(position), (Box((side, side, side)),))
+def _box_at(name: str, position: np.ndarray, side: float = 0.04) -> CollisionObject:
+    return CollisionObject(name, _at(position), (Box((side, side, side)),))
 
 
 @pytest.mark.parametrize("pose", ["stow", "ready"])
@@ -125,7 +126,7 @@ def test_an_attached_object_moves_with_its_link_and_can_be_detached(
 
     # An obstacle where the tool will be (but clear of the hand's own geometry).
     tool_at_moved = world.object_pose("tool", moved)[:3, 3]
-    world.add_object(SceneObject("post", _at(tool_at_moved), (Sphere(0.02),)))
+    world.add_object(CollisionObject("post", _at(tool_at_moved), (Sphere(0.02),)))
     world.set_acm(world.acm.allow("post", HAND))
     assert world.in_collision(moved)
     assert ("post", "tool") in {(c.a, c.b) for c in world.contacts(moved)}
@@ -170,7 +171,7 @@ def test_shapes_are_validated() -> None:
     with pytest.raises(CollisionWorldError):
         Mesh(np.zeros((3, 3)), np.array([[0, 1, 3]]))
     with pytest.raises(CollisionWorldError):
-        SceneObject("empty", np.eye(4), ())
+        CollisionObject("empty", np.eye(4), ())
 
 
 def _write_cube_stl(path: Path, side: float) -> None:
@@ -208,9 +209,9 @@ def test_meshes_from_stl_and_from_arrays_collide_like_the_box_they_are(
     assert mesh.vertices.shape == (8, 3) and mesh.triangles.shape == (12, 3)
     centre = _palm_centre(r2, ready)
     for shape in (mesh, Mesh(mesh.vertices, mesh.triangles)):
-        hit = CollisionWorld(r2, [SceneObject("m", _at(centre), (shape,))])
+        hit = CollisionWorld(r2, [CollisionObject("m", _at(centre), (shape,))])
         away = _at(centre + np.array([0.0, 0.0, 3.0]))
-        miss = CollisionWorld(r2, [SceneObject("m", away, (shape,))])
+        miss = CollisionWorld(r2, [CollisionObject("m", away, (shape,))])
         assert hit.in_collision(ready)
         assert not miss.in_collision(ready)
     with pytest.raises(CollisionWorldError, match="does not exist"):
@@ -221,7 +222,9 @@ def test_shape_poses_place_shapes_inside_their_object(r2: Robot, ready: np.ndarr
     centre = _palm_centre(r2, ready)
     offset = _at(np.array([0.0, 0.0, -3.0]))
     # The object's frame is 3 m away, but its capsule is shifted back onto the palm.
-    obj = SceneObject("rod", _at(centre + np.array([0.0, 0.0, 3.0])), (Capsule(0.01, 0.1, offset),))
+    obj = CollisionObject(
+        "rod", _at(centre + np.array([0.0, 0.0, 3.0])), (Capsule(0.01, 0.1, offset),)
+    )
     assert CollisionWorld(r2, [obj]).in_collision(ready)
 
 
@@ -340,3 +343,51 @@ def test_batch_checks_agree_with_one_at_a_time_through_edits(r2: Robot, ready: n
     agree()
     assert any(attached) and not all(attached) and all(moved)
     assert world.collisions(qs[:1]).tolist() == [world.in_collision(qs[0])]
+
+
+def test_padding_grows_every_shape_by_the_margin_and_finds_near_misses(
+    r2: Robot, ready: np.ndarray, tmp_path: Path
+) -> None:
+    """``padded`` grows radii by the margin, box and cylinder sides by twice it, a convex
+    hull's sweep by it; a triangle mesh has no inside and is kept. A box 1 mm clear of the
+    robot is free, and in contact once padded by 2 mm."""
+    margin = 0.002
+    box = padded(Box((0.1, 0.2, 0.3)), margin)
+    assert isinstance(box, Box) and box.size == pytest.approx((0.104, 0.204, 0.304))
+    sphere = padded(Sphere(0.05), margin)
+    assert isinstance(sphere, Sphere) and sphere.radius == pytest.approx(0.052)
+    capsule = padded(Capsule(0.05, 0.2), margin)
+    assert isinstance(capsule, Capsule) and (capsule.radius, capsule.length) == pytest.approx(
+        (0.052, 0.2)
+    )
+    cylinder = padded(Cylinder(0.05, 0.2), margin)
+    assert isinstance(cylinder, Cylinder)
+    assert (cylinder.radius, cylinder.length) == pytest.approx((0.052, 0.204))
+    stl = tmp_path / "cube.stl"
+    _write_cube_stl(stl, 0.06)
+    triangles = Mesh.from_file(stl)
+    assert padded(triangles, margin) is triangles
+    hull = padded(triangles.hull(), margin)
+    assert isinstance(hull, Mesh) and hull.padding == pytest.approx(margin)
+
+    robot_only = AllowedCollisionMatrix.from_pairs(r2.description.disabled_collisions).allow(
+        "r2/*", "r2/*"
+    )
+    centre = _palm_centre(r2, ready)
+    direction = np.array([0.0, 0.0, 1.0])
+
+    def clearance(offset: float, obj: CollisionObject | None = None) -> float:
+        probe = obj or _box_at("probe", centre + offset * direction)
+        found = CollisionWorld(r2, [probe], robot_only).min_clearance(ready)
+        assert found is not None and "probe" in (found.a, found.b)
+        return found.distance
+
+    low, high = 0.0, 1.0  # in contact at the palm, clear 1 m above it
+    assert clearance(low) < 0.001 < clearance(high)
+    for _ in range(40):  # bisect to the offset where the box is 1 mm clear
+        mid = (low + high) / 2
+        low, high = (mid, high) if clearance(mid) < 0.001 else (low, mid)
+    box = _box_at("probe", centre + high * direction)
+    assert clearance(high, box) == pytest.approx(0.001, abs=1e-6)
+    assert not CollisionWorld(r2, [box], robot_only).in_collision(ready)
+    assert CollisionWorld(r2, [box.padded(margin)], robot_only).in_collision(ready)

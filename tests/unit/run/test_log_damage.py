@@ -67,3 +67,23 @@ def test_resume_refuses_a_damaged_closed_log_unless_forced(tmp_path: Path) -> No
     _log(torn, 3)
     torn.write_bytes(torn.read_bytes()[:-300])  # no footer: a killed writer
     assert damage(torn) is None
+
+
+def test_resume_point_reads_what_the_three_readers_read(tmp_path: Path) -> None:
+    """One reading gives the checkpoint, run metadata and damage that ``last_checkpoint``,
+    ``read_log`` and ``damage`` give: of a closed log, a damaged one and a torn one."""
+    from r2op.run.log_reader import damage, resume_point
+
+    closed, damaged, torn = tmp_path / "closed.mcap", tmp_path / "damaged.mcap", tmp_path / "t.mcap"
+    for path in (closed, damaged, torn):
+        _log(path, 3)
+    data = bytearray(damaged.read_bytes())
+    data[data.index(MARK + b" 1")] ^= 0x20
+    damaged.write_bytes(bytes(data))
+    torn.write_bytes(torn.read_bytes()[:-300])
+    for path in (closed, damaged, torn):
+        point = resume_point(path)
+        assert point.checkpoint == last_checkpoint(path)
+        assert point.run == read_log(path).run and point.run
+        assert point.damage == damage(path)
+    assert resume_point(damaged).damage is not None

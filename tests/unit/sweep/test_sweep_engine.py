@@ -17,7 +17,7 @@ from r2op.plan.operation import plan_json, plan_operation
 from r2op.robot.kinematics import Kinematics
 from r2op.robot.model import Robot
 from r2op.scene.world import initial_state
-from r2op.sweep.engine import run_local
+from r2op.sweep.engine import Collected, run_local
 from r2op.sweep.perturb import START_OFFSET, sample
 from r2op.sweep.rows import Row
 from r2op.sweep.summary import summarise
@@ -58,6 +58,18 @@ def test_one_or_two_jobs_give_the_same_rows_in_seed_order(planning: SweepTask) -
     for row in one + two:
         assert row.wall.startup > 0 and row.wall.task > 0
         assert len(row.wall.planning) == len(row.subtasks) == 2
+
+
+def test_an_interrupted_sweep_keeps_the_rows_so_far_in_seed_order(planning: SweepTask) -> None:
+    collected = Collected(3)
+
+    def interrupt(row: Row) -> None:
+        if len(collected.rows()) == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_local(planning, [3, 1, 2], 1, on_row=interrupt, into=collected)
+    assert [r.seed for r in collected.rows()] == [3, 1]
 
 
 class _Crashing(SweepTask):
