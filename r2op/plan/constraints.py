@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal, NamedTuple
 
 import numpy as np
@@ -154,6 +154,20 @@ class PositionVolume:
         else:
             raise ValueError(f"unknown position volume kind {self.kind!r}")
 
+    def inset(self, fraction: float) -> PositionVolume:
+        """This volume shrunk about its centre to ``fraction`` of its size (a box's edges, a
+        sphere's radius, a cylinder's radius and length); a mesh is kept as it is, since its
+        target need not lie inside it."""
+        if self.kind == "box":
+            assert self.box is not None
+            x, y, z = self.box
+            return replace(self, box=(fraction * x, fraction * y, fraction * z))
+        if self.kind == "mesh":
+            return self
+        length = None if self.length is None else fraction * self.length
+        assert self.radius is not None
+        return replace(self, radius=fraction * self.radius, length=length)
+
     @classmethod
     def of_box(cls, size: tuple[float, float, float]) -> PositionVolume:
         """A box of full edge lengths ``size`` [m]."""
@@ -216,6 +230,13 @@ class PoseConstraint:
     def relative(self) -> bool:
         """True when the base frame is on the robot (its meaning moves with the robot)."""
         return self.base.link is not None
+
+    def inset(self, fraction: float) -> PoseConstraint:
+        """This constraint with its position volume and orientation tolerances shrunk to
+        ``fraction`` of their size about the target (free axes stay free)."""
+        position = None if self.position is None else self.position.inset(fraction)
+        orientation = None if self.orientation is None else fraction * self.orientation
+        return replace(self, position=position, orientation=orientation)
 
 
 class _Mesh:

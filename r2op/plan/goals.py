@@ -13,6 +13,13 @@ The seeds mix local and global search:
 * after a solution that collides, a seed near that solution (another posture of the same
   reach is often free).
 
+A goal found is then *centred* when it can be: projected again, locally, onto the goal
+stack with its goal volumes inset (:meth:`PoseConstraint.inset`), and kept there when that
+point is valid too. A projection stops as soon as a row is inside its bound, so a goal
+otherwise ends on the edge of its tolerance, leaving nothing for what execution adds (the
+gimbal's drift, the stance leg's sag, tracking lag): on R2's CTB grasp the palm ended 8.7–10°
+from the strap against the gripper's 8.6° capture, with a per-axis tolerance of 0.15 rad.
+
 Each projection is bounded by the projector's box-saturated steps (joint limits, workspace),
 so seeds anywhere in the limits converge without stalling at a bound. Sampling stops when
 ``samples`` distinct valid goals are found or ``attempts`` seeds were tried; the goals are
@@ -61,6 +68,7 @@ class GoalSampling:
             projection that came closest (compared level by level in priority order); empty
             when no projection failed.
         pairs: colliding body pairs of the colliding solutions, with counts.
+        centred: goals moved inside the inset goal volumes.
         seconds: time spent [s].
     """
 
@@ -72,6 +80,7 @@ class GoalSampling:
     failed_levels: dict[int, int] = field(default_factory=dict)
     closest: tuple[tuple[float, float], ...] = ()
     pairs: dict[tuple[str, str], int] = field(default_factory=dict)
+    centred: int = 0
     seconds: float = 0.0
 
 
@@ -90,6 +99,7 @@ def sample_goals(
     colliding_pairs: PairsFn | None = None,
     separation: float = 1e-3,
     near: float = 0.3,
+    centre: ProjectFn | None = None,
 ) -> GoalSampling:
     """Project seeds onto the goal stack until ``samples`` distinct valid goals are found.
 
@@ -107,6 +117,8 @@ def sample_goals(
         colliding_pairs: the colliding body pairs at a point (for ``pairs``).
         separation: goals closer than this (largest coordinate difference) are duplicates.
         near: the near seeds' noise is ``near × sigma``.
+        centre: projects a goal point locally onto the goal stack with inset goal volumes
+            (``None``: goals are kept where the projection leaves them).
     """
     began = time.perf_counter()
     reference = space.to_x(space.start)
@@ -120,6 +132,7 @@ def sample_goals(
     last_reason = None
     iterations = 0
     tried = 0
+    moved = 0  # goals centred
     colliding: list[FloatArray] = []  # solutions whose pairs a failure reports
     collided: FloatArray | None = None  # a colliding solution to seed near, once
     turn = 0  # position in the cycle of seed kinds
@@ -169,6 +182,14 @@ def sample_goals(
                 if len(colliding) < MAX_PAIR_REPORTS:
                     colliding.append(x)
             continue
+        if centre is not None:
+            centred = centre(x, rng)
+            iterations += centred.iterations
+            if centred.success and centred.iterations:
+                inner = space.nearest_equivalent(centred.x, reference)
+                if check(inner) is None:
+                    x = inner
+                    moved += 1
         if any(np.max(np.abs(x - g)) < separation for g in goals):
             failures["duplicate"] += 1
             continue
@@ -187,5 +208,6 @@ def sample_goals(
         dict(levels),
         closest,
         dict(pairs),
+        moved,
         time.perf_counter() - began,
     )

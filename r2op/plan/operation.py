@@ -172,14 +172,15 @@ class SubtaskPlanner:
     def __post_init__(self) -> None:
         self.kin = Kinematics(self.robot)
         self.folder = Path(self.compiled.file).resolve().parent
-        self._world: CollisionWorld | None = None
-        self._world_objects: tuple[tuple[str, object], ...] = ()
+        self._worlds: dict[float, tuple[tuple[tuple[str, object], ...], CollisionWorld]] = {}
 
     def initial_state(self, load: LoadResult) -> WorldState:
         """The world at the operation's start; its collision world is built here, with the
         operation's setup, not inside the first subtask's planning time."""
         state = initial_state(self.robot, self.compiled.operation, load.objects())
         self._world_for(state)
+        if self.options.clearance > 0.0:
+            self._world_for(state, self.options.clearance)
         return state
 
     # ----------------------------------------------------------------- one subtask
@@ -237,16 +238,21 @@ class SubtaskPlanner:
         )
 
     def collision_world(
-        self, subtask: CompiledSubtask, state: WorldState, step: int | None = None
+        self,
+        subtask: CompiledSubtask,
+        state: WorldState,
+        step: int | None = None,
+        *,
+        padding: float = 0.0,
     ) -> CollisionWorld:
-        """The robot and objects of ``state`` with the subtask's ACM (of waypoint ``step``)
-        and the held objects attached.
+        """The robot and objects of ``state`` (grown by ``padding`` [m]) with the subtask's
+        ACM (of waypoint ``step``) and the held objects attached.
 
-        One world serves every subtask (:meth:`_world_for`): while the same objects
-        exist, it is brought to ``state`` by moving them and re-activating pairs, so a
-        world returned earlier changes too.
+        One world per padding serves every subtask (:meth:`_world_for`): while the same
+        objects exist, it is brought to ``state`` by moving them and re-activating pairs, so
+        a world returned earlier changes too.
         """
-        world = self._world_for(state)
+        world = self._world_for(state, padding)
         for name in world.attached:
             world.detach(name, state.q)
         self.kin.update(state.q)
@@ -259,15 +265,20 @@ class SubtaskPlanner:
                 world.attach(name, held.link, state.q)
         return world
 
-    def _world_for(self, state: WorldState) -> CollisionWorld:
-        """A collision world with ``state``'s objects: the one built before while the same
-        objects exist, else a new one (~15 ms for R2 alone, more with meshes)."""
+    def _world_for(self, state: WorldState, padding: float = 0.0) -> CollisionWorld:
+        """A collision world with ``state``'s objects grown by ``padding`` [m]: the one built
+        before while the same objects exist, else a new one (~15 ms for R2 alone, more with
+        meshes)."""
         objects = tuple((name, obj) for name, obj in state.objects.items() if obj.shapes)
-        if self._world is None or objects != self._world_objects:
+        built = self._worlds.get(padding)
+        if built is None or built[0] != objects:
             self.kin.update(state.q)
-            self._world = CollisionWorld(self.robot, state.collision_objects(self.folder, self.kin))
-            self._world_objects = objects
-        return self._world
+            scene = state.collision_objects(self.folder, self.kin)
+            if padding:
+                scene = [obj.padded(padding) for obj in scene]
+            built = objects, CollisionWorld(self.robot, scene)
+            self._worlds[padding] = built
+        return built[1]
 
     def _workspace(
         self, subtask: CompiledSubtask, state: WorldState
@@ -318,16 +329,22 @@ class SubtaskPlanner:
     def _plan_motion(
         self, subtask: CompiledSubtask, state: WorldState
     ) -> tuple[list[PlanResult], str | None]:
-        world = self.collision_world(subtask, state)
         options = self._options(subtask)
         stacks = [w.goal_stack for w in subtask.waypoints] or [subtask.goal_stack]
         results: list[PlanResult] = []
         start = state  # every waypoint's `current` targets are those of the subtask's start
         for k, stack in enumerate(stacks):
-            if subtask.waypoints:
-                world.set_acm(acm_of(self.robot, subtask, k))
-            problem = self._problem(subtask, state, stack, world, captured=start)
-            result = self._attempts(subtask, problem, options)
+            step = k if subtask.waypoints else None
+            result = None
+            if options.clearance > 0.0:  # with clearance where the start has it
+                world = self.collision_world(subtask, state, step, padding=options.clearance)
+                if not world.in_collision(state.q):
+                    problem = self._problem(subtask, state, stack, world, captured=start)
+                    result = self._attempts(subtask, problem, options)
+            if result is None or result.status != "ok":
+                world = self.collision_world(subtask, state, step)
+                problem = self._problem(subtask, state, stack, world, captured=start)
+                result = self._attempts(subtask, problem, options)
             results.append(result)
             if result.status != "ok" or result.trajectory is None:
                 where = f" (waypoint {k})" if subtask.waypoints else ""

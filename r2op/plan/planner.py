@@ -117,6 +117,9 @@ class PlanningOptions:
         goal_sigma: standard deviation [rad] of the wide goal seeds about the start.
         goal_restarts: random restarts of one goal seed's projection; few, since the next
             seed is itself a fresh start.
+        goal_inset: each goal found is moved, where it can be, inside its goal volumes
+            inset to this fraction of their size (1 = left where the projection ends, on
+            the edge of a tolerance; :mod:`r2op.plan.goals`).
         search_iterations: RRTConnect iterations of one search at most (its budget).
         searches_after_gaps: searches run again when a found path cannot be densified or
             timed (the search checks its edges every ``delta``; the densification and the
@@ -148,6 +151,11 @@ class PlanningOptions:
             ``newton`` (OMPL's projection on one stacked constraint), ``tangent_bundle`` /
             ``atlas`` (the path stack as equations at its start values).
         ordering: ``sorted`` (the paper's) or ``single_level`` (ablation: one level, reversed).
+        clearance: scene objects are grown by this [m] while a motion is planned (not while
+            what was executed is checked), so that a path does not graze them: the sample
+            checks leave gaps, and execution strays from the plan. Waived for a motion whose
+            start is within it or that cannot be planned with it
+            (:class:`r2op.plan.operation.SubtaskPlanner`).
     """
 
     time_limit: float = 30.0
@@ -156,6 +164,7 @@ class PlanningOptions:
     goal_attempts: int = 120
     goal_sigma: float = 0.5
     goal_restarts: int = 1
+    goal_inset: float = 0.5
     search_iterations: int = 20_000
     searches_after_gaps: int = 2
     delta: float = 0.05
@@ -177,6 +186,7 @@ class PlanningOptions:
     base_acceleration: tuple[float, float] = (0.5, 1.0)
     space: PlannerSpace = "auto"
     ordering: Ordering = "sorted"
+    clearance: float = 0.002
 
 
 @dataclass(frozen=True)
@@ -513,6 +523,18 @@ def _sample_goals(subtask: _Subtask) -> list[FloatArray] | PlanResult:
         options.ordering,
         bounds=(lower, upper),
     )
+    centre = None
+    if options.goal_inset < 1.0:
+        held = {c.name for c in (*problem.path_globals, *problem.path_relatives)}
+
+        def inset(stack: Sequence[PoseConstraint]) -> tuple[PoseConstraint, ...]:
+            return tuple(c if c.name in held else c.inset(options.goal_inset) for c in stack)
+
+        local = replace(options.projection, max_restarts=0, max_kicks=0)
+        inner = BoundStack(
+            space, inset(goal_g), inset(goal_r), local, options.ordering, bounds=(lower, upper)
+        )
+        centre = inner.project
     x_start = subtask.start
     tolerance = subtask.tolerance
     if goal_stack.satisfied(x_start, tolerance) and all(
@@ -546,6 +568,7 @@ def _sample_goals(subtask: _Subtask) -> list[FloatArray] | PlanResult:
         joint_goal=joint_goal,
         level_violations=goal_stack.level_violations,
         colliding_pairs=pairs,
+        centre=centre,
     )
     subtask.stats.update(
         seconds_goals=sampling.seconds,

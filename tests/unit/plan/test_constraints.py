@@ -476,3 +476,34 @@ def test_batched_twist_near_a_half_turn_matches(r2: Robot) -> None:
         sizes = _twist_size_many(np.array(rotations), axis)
         expected = [abs(_twist(r, axis)[0]) for r in rotations]
         np.testing.assert_allclose(sizes, expected, rtol=0, atol=1e-12)
+
+
+def test_inset_shrinks_volumes_and_tolerances_about_the_target(planar3: Robot) -> None:
+    """Box edges, sphere and cylinder radii, the cylinder's length and finite orientation
+    tolerances scale by the fraction; free axes stay free; a mesh is kept; a pose inside the
+    inset constraint is inside the constraint, and one inside only the constraint is not
+    inside its inset."""
+    box = PositionVolume.of_box((0.02, 0.04, 0.06)).inset(0.5)
+    assert box.box == pytest.approx((0.01, 0.02, 0.03))
+    sphere = PositionVolume.of_sphere(0.02).inset(0.25)
+    assert sphere.radius == pytest.approx(0.005)
+    cylinder = PositionVolume.of_cylinder(0.02, 0.1).inset(0.5)
+    assert (cylinder.radius, cylinder.length) == pytest.approx((0.01, 0.05))
+    cube = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    faces = [[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1]]
+    faces += [[2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]]
+    mesh = PositionVolume.of_mesh(cube * 0.01, faces)
+    assert mesh.inset(0.5) is mesh
+    constraint = _world(PositionVolume.of_box((0.02, 0.02, 0.02)), [0.2, 0.2, np.inf])
+    inset = constraint.inset(0.5)
+    assert inset.orientation is not None
+    np.testing.assert_array_equal(inset.orientation, [0.1, 0.1, np.inf])
+    assert (inset.name, inset.frame, inset.base) == (
+        constraint.name,
+        constraint.frame,
+        constraint.base,
+    )
+    near = _Pose(planar3).at(_pose((0.004, 0.0, 0.0), (0.09, 0.0, 2.0)))
+    assert cs.is_satisfied(near, inset) and cs.is_satisfied(near, constraint)
+    edge = _Pose(planar3).at(_pose((0.009, 0.0, 0.0), (0.15, 0.0, 0.0)))
+    assert cs.is_satisfied(edge, constraint) and not cs.is_satisfied(edge, inset)

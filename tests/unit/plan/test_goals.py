@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import pytest
 
 from r2op.plan.constraints import FrameRef, PoseConstraint, PositionVolume
-from r2op.plan.goals import sample_goals
+from r2op.plan.goals import GoalSampling, sample_goals
 from r2op.plan.projection import ProjectionOptions
 from r2op.plan.space import AmbientSpace
 from r2op.plan.stack import BoundStack, StackProjection
@@ -169,3 +171,42 @@ def test_seed_kinds_take_turns_near_wide_and_uniform(planar3: Robot) -> None:
     spread = (uniform - space.lower) / span
     assert np.all((spread >= 0) & (spread <= 1))
     assert np.std(spread) == pytest.approx(np.sqrt(1 / 12), rel=0.15)  # uniform on [0, 1]
+
+
+def test_goals_are_centred_into_the_inset_volumes_where_they_stay_valid(planar3: Robot) -> None:
+    """Left alone, a projection stops on the edge of the goal box; with ``centre`` each goal
+    is moved inside the box inset to half its size, unless the moved point is not valid,
+    when the goal stays where the projection left it."""
+    space = _space(planar3)
+    goal = _tip_goal(planar3, [1.0, 0.5, 0.3], size=0.04)
+    stack, inner = _stack(space, goal), _stack(space, goal.inset(0.5))
+    local = BoundStack(space, [goal.inset(0.5)], [], ProjectionOptions(max_restarts=0, max_kicks=0))
+
+    def sample(check: Callable[[np.ndarray], str | None], centre: bool) -> GoalSampling:
+        return sample_goals(
+            space,
+            stack.project,
+            check,
+            np.random.default_rng(3),
+            samples=4,
+            attempts=40,
+            sigma=0.5,
+            seed_columns=_columns(space),
+            centre=local.project if centre else None,
+        )
+
+    edge = sample(lambda x: None, centre=False)
+    assert edge.centred == 0 and len(edge.goals) == 4
+    assert not all(inner.satisfied(x, (1e-5, 1e-5)) for x in edge.goals)
+    centred = sample(lambda x: None, centre=True)
+    assert centred.centred >= 1 and len(centred.goals) == 4  # some were inside already
+    for x in centred.goals:
+        assert inner.satisfied(x, (1e-5, 1e-5)) and space.contains(x)
+
+    def not_inside(x: np.ndarray) -> str | None:  # as if the inset box were an obstacle
+        return "collision" if inner.satisfied(x, (1e-5, 1e-5)) else None
+
+    kept = sample(not_inside, centre=True)
+    assert kept.centred == 0 and kept.goals
+    for x in kept.goals:
+        assert stack.satisfied(x, (1e-5, 1e-5)) and not inner.satisfied(x, (1e-5, 1e-5))
