@@ -13,41 +13,30 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-import yaml
 from rich import box
 from rich.console import Group, RenderableType
 from rich.table import Table
 from rich.text import Text
 
+from r2op import yaml_text
 from r2op.compile.compiler import CompiledOperation, CompiledSubtask, StackEntry
 from r2op.language.models import SceneObject
 
-# Block style for mappings, flow style for lists of scalars; libyaml's emitter writes the
-# same text ~10× faster than PyYAML's (it was 9 s of an 11 s compile of 4,800 subtasks).
-_Dumper: type[yaml.SafeDumper] | type[yaml.CSafeDumper]
-# Equal values shared by several subtasks are written out each time, never as &anchors.
-_PLAIN = {"ignore_aliases": lambda self, data: True}
-try:
-    _Dumper = type("_Dumper", (yaml.CSafeDumper,), _PLAIN)
-except AttributeError:  # pragma: no cover - PyYAML built without libyaml
-    _Dumper = type("_Dumper", (yaml.SafeDumper,), _PLAIN)
 
-
-def _represent_list(dumper: yaml.representer.SafeRepresenter, data: list[Any]) -> yaml.Node:
-    flow = all(not isinstance(item, dict | list) for item in data)
-    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
-
-
-_Dumper.add_representer(list, _represent_list)
+def _flow(value: dict[str, Any] | list[Any]) -> bool:
+    """Lists of scalars on one line; mappings, and lists that hold collections, as blocks."""
+    if not isinstance(value, list):
+        return False
+    for item in value:  # noqa: SIM110 - a loop: 3× faster than all() on the many short lists
+        if isinstance(item, dict | list):
+            return False
+    return True
 
 
 def to_yaml(compiled: CompiledOperation) -> str:
     """The compiled operation as YAML text."""
     header = "# compiled by r2op: ordered constraint stacks, solved level by level\n"
-    body = yaml.dump(
-        compiled.to_data(), Dumper=_Dumper, sort_keys=False, width=100, allow_unicode=True
-    )
-    return header + body
+    return header + yaml_text.dump(compiled.to_data(), flow=_flow, width=100)
 
 
 def _finite(value: Any) -> Any:

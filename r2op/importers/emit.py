@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from typing import Any
 
-import yaml
+from r2op import yaml_text
 
 __all__ = ["operation_yaml"]
 
@@ -30,36 +30,14 @@ def _leaf(value: object) -> bool:
     return _scalar(value) or (isinstance(value, list) and all(_scalar(v) for v in value))
 
 
-class _Dumper(yaml.SafeDumper):
-    """Block sequences indented under their key, as the project's operation files are."""
-
-    def increase_indent(self, flow: bool = False, indentless: bool = False) -> None:
-        super().increase_indent(flow, False)
-
-
-def _mapping(dumper: _Dumper, data: Mapping[str, Any]) -> yaml.Node:
-    flow = len(data) <= FLOW_ITEMS and all(_leaf(v) for v in data.values())
-    return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=flow)
-
-
-def _sequence(dumper: _Dumper, data: list[Any]) -> yaml.Node:
-    flow = all(_scalar(v) for v in data)
-    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
-
-
-_Dumper.add_representer(dict, _mapping)
-_Dumper.add_representer(list, _sequence)
+def _flow(value: dict[str, Any] | list[Any]) -> bool:
+    """Lists of scalars, and mappings of at most :data:`FLOW_ITEMS` leaves, on one line."""
+    if isinstance(value, dict):
+        return len(value) <= FLOW_ITEMS and all(_leaf(v) for v in value.values())
+    return all(_scalar(v) for v in value)
 
 
 def operation_yaml(operation: Mapping[str, Any], header: Iterable[str]) -> str:
     """The operation as YAML text, after ``header``'s lines as ``#`` comments."""
     comments = "".join(f"# {line}".rstrip() + "\n" for line in header)
-    body = yaml.dump(
-        dict(operation),
-        Dumper=_Dumper,
-        sort_keys=False,
-        allow_unicode=True,
-        width=WIDTH,
-        default_flow_style=False,
-    )
-    return comments + body
+    return comments + yaml_text.dump(dict(operation), flow=_flow, width=WIDTH, indentless=False)

@@ -32,8 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, get_args
 
-import yaml
-
+from r2op import yaml_text
 from r2op.errors import RobotDescriptionError
 from r2op.robot.description import DisabledReason
 from r2op.robot.folder import DESCRIPTION_FILE
@@ -371,45 +370,9 @@ FLOW_WIDTH = 80
 """Lists and mappings that fit this many characters are written on one line."""
 
 
-def _fits(data: Any) -> bool:
-    text = yaml.safe_dump(data, default_flow_style=True, width=10**6, sort_keys=False)
-    return len(text.strip()) <= FLOW_WIDTH
-
-
-class _FlowList(list[Any]):
-    pass
-
-
-class _FlowDict(dict[str, Any]):
-    pass
-
-
-def _flow(data: Any) -> Any:
-    """Small lists and mappings (:data:`FLOW_LEAVES`) as YAML flow collections."""
-    small = _fits(data)
-    if isinstance(data, dict):
-        items = {k: _flow(v) for k, v in data.items()}
-        return _FlowDict(items) if small else items
-    if isinstance(data, list):
-        values = [_flow(v) for v in data]
-        return _FlowList(values) if small else values
-    return data
-
-
-class _Dumper(yaml.SafeDumper):
-    pass
-
-
-def _represent_flow_list(dumper: yaml.SafeDumper, data: _FlowList) -> yaml.Node:
-    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=True)
-
-
-def _represent_flow_dict(dumper: yaml.SafeDumper, data: _FlowDict) -> yaml.Node:
-    return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=True)
-
-
-_Dumper.add_representer(_FlowList, _represent_flow_list)
-_Dumper.add_representer(_FlowDict, _represent_flow_dict)
+def _fits(data: dict[str, Any] | list[Any]) -> bool:
+    """Whether ``data`` goes on one line: its flow text fits :data:`FLOW_WIDTH`."""
+    return len(yaml_text.flow_text(data, allow_unicode=False)) <= FLOW_WIDTH
 
 
 def import_robot(
@@ -576,6 +539,6 @@ def import_robot(
         + ".\n# Units: metres, radians, seconds. Limits: URDF velocities; accelerations "
         f"{acceleration_ratio:g}/s times them.\n"
     )
-    body = yaml.dump(_flow(description), Dumper=_Dumper, sort_keys=False, width=100)
+    body = yaml_text.dump(description, flow=_fits, width=100, allow_unicode=False)
     (out / DESCRIPTION_FILE).write_text(header + body, encoding="utf-8")
     return report

@@ -9,7 +9,7 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[2] / "r2op"
 LAYERS = (
     ("errors", "codes"),
-    ("diagnostics", "outputs", "tables", "progress"),
+    ("diagnostics", "outputs", "tables", "progress", "yaml_text"),
     ("robot",),
     ("language",),
     ("scene", "analysis"),
