@@ -26,6 +26,7 @@ from r2op.plan.interpolate import (
     path_length,
     shortcut,
     shortcut_random,
+    uncrowded,
 )
 from r2op.plan.space import AmbientSpace
 from r2op.plan.stack import BoundStack
@@ -183,7 +184,7 @@ def finish(
             seconds_densification,
             0.0,
         )
-    waypoints = list(dense.points)
+    waypoints = uncrowded(dense.points, scales, keep=1 + len(head))
 
     began = time.perf_counter()
     velocity = np.empty(space.dimension)

@@ -217,6 +217,35 @@ def densify(
     return Densified(tuple(out), True, None, added)
 
 
+def uncrowded(
+    path: Sequence[FloatArray],
+    scales: FloatArray,
+    *,
+    close: float = 0.1,
+    resolution: float = 1.0,
+    keep: int = 1,
+) -> list[FloatArray]:
+    """``path`` without the interior points closer than ``close`` × ``resolution``
+    (normalised) to the point kept before them, where the gap from that point to the next
+    stays within ``resolution``; the first ``keep`` points and the last are kept.
+
+    A near-duplicate waypoint (a projected midpoint that lands next to an end) puts a kink in
+    the spline through the points; its acceleration then slows the whole timed trajectory,
+    which is scaled uniformly to meet the limits (3× on seed 1 of the CTB approach).
+    """
+    points = list(path)
+    if len(points) <= keep + 1:
+        return points
+    out = points[:keep]
+    for index in range(keep, len(points) - 1):
+        crowded = distance(out[-1], points[index], scales) < close * resolution
+        if crowded and distance(out[-1], points[index + 1], scales) <= resolution:
+            continue
+        out.append(points[index])
+    out.append(points[-1])
+    return out
+
+
 def path_length(path: Sequence[FloatArray], scales: FloatArray | None = None) -> float:
     """Summed Euclidean length of the (optionally scaled) segments."""
     if len(path) < 2:

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
 import pytest
 
-from r2op.plan.interpolate import connect, densify, distance, path_length, shortcut
+from r2op.plan.interpolate import connect, densify, distance, path_length, shortcut, uncrowded
 
 SCALES = np.array([0.02, 0.02])
 
@@ -117,3 +118,23 @@ def test_random_shortcuts_depend_only_on_their_generator() -> None:
         for _ in range(2)
     ]
     assert np.array_equal(np.asarray(runs[0]), np.asarray(runs[1]))
+
+
+def test_uncrowded_drops_near_duplicates_only_where_the_gap_stays_within_the_resolution() -> None:
+    """A point 0.05 resolutions after its predecessor goes when the next is within one
+    resolution of that predecessor, and stays when it is not; the first ``keep`` points and
+    the last always stay."""
+    scales = np.ones(2)
+    line = [np.array([x, 0.0]) for x in (0.0, 0.5, 0.55, 1.0, 1.6, 1.65, 2.6, 2.62)]
+    out = uncrowded(line, scales)
+    kept = [float(p[0]) for p in out]
+    # 0.55 goes (0.5 to 1.0 is 0.5), 1.65 too (1.6 to 2.6 is 1.0); 2.62 is the last
+    assert kept == [0.0, 0.5, 1.0, 1.6, 2.6, 2.62]
+    wide = [np.array([x, 0.0]) for x in (0.0, 0.95, 1.0, 2.0)]
+    # 1.0 is 0.05 after 0.95, but without it 0.95 to 2.0 would be 1.05: it stays
+    assert [float(p[0]) for p in uncrowded(wide, scales)] == [0.0, 0.95, 1.0, 2.0]
+    start = [np.array([x, 0.0]) for x in (0.0, 0.01, 0.6)]
+    assert len(uncrowded(start, scales, keep=2)) == 3  # a projected start's first step stays
+    assert len(uncrowded(start, scales)) == 2
+    gaps = [distance(a, b, scales) for a, b in itertools.pairwise(out)]
+    assert max(gaps) <= 1.0
