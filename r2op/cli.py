@@ -27,6 +27,7 @@ from r2op.errors import R2opError
 if TYPE_CHECKING:
     from r2op.check.validate import ValidationReport
     from r2op.compile.compiler import CompiledOperation, CompiledSubtask
+    from r2op.diagnostics import Span
     from r2op.language.load import LoadResult
     from r2op.plan.operation import SubtaskPlan
     from r2op.progress import SubtaskProgress
@@ -515,10 +516,11 @@ def plan(
         _planning_failed(compiled, planned.failure)
 
 
-def _planning_failed(compiled: CompiledOperation, failure: SubtaskPlan, then: str = "") -> NoReturn:
-    """Report a subtask that could not be planned at its line (P201, the planner's hint) and
-    exit with the planning-failure code; ``then`` ends the message."""
-    span = compiled.subtasks[failure.index].span
+def _report_planning_failure(
+    failure: SubtaskPlan, span: Span | None = None, then: str = ""
+) -> None:
+    """Report a subtask that could not be planned (P201, the planner's hint), at its line
+    when ``span`` is given; ``then`` ends the message."""
     where = f"{span.file}:{span.line}:{span.column}: " if span is not None else ""
     errors.print(
         f"{escape(where)}[bold red]error\\[{SUBTASK_NOT_PLANNED}][/] subtask {failure.name!r} "
@@ -527,6 +529,12 @@ def _planning_failed(compiled: CompiledOperation, failure: SubtaskPlan, then: st
     )
     if failure.hint is not None:
         errors.print(f"  [bold]hint:[/] {escape(failure.hint)}", soft_wrap=True)
+
+
+def _planning_failed(compiled: CompiledOperation, failure: SubtaskPlan, then: str = "") -> NoReturn:
+    """Report a subtask that could not be planned at its line and exit with the
+    planning-failure code; ``then`` ends the message."""
+    _report_planning_failure(failure, compiled.subtasks[failure.index].span, then)
     _exit(ExitCode.PLANNING_FAILED)
 
 
@@ -774,6 +782,172 @@ def where(
     console.print(escape(heading(compiled, result)))
     for part in where_tables(result, compact=console.width < WIDE):
         console.print(part)
+
+
+class HideChoice(enum.StrEnum):
+    """What ``r2op view --hide`` leaves out of the drawing (:data:`r2op.view.server.HIDEABLE`)."""
+
+    robot = "robot"
+    scene = "scene"
+    volumes = "volumes"
+
+
+@app.command()
+def view(
+    file: Annotated[
+        Path,
+        typer.Argument(
+            help="An operation, a plan file (r2op plan -o) or a run log (.mcap).",
+            show_default=False,
+        ),
+    ],
+    port: Annotated[
+        int, typer.Option(min=0, max=65535, help="The port to serve on (0: any free one).")
+    ] = 8080,
+    browser: Annotated[bool, typer.Option(help="Open the view in a web browser.")] = True,
+    watch: Annotated[
+        bool, typer.Option(help="Validate and re-plan the operation each time it is saved.")
+    ] = False,
+    operation: Annotated[
+        Path | None,
+        typer.Option(
+            help="A plan file's operation (default: the one of its name found beside it)."
+        ),
+    ] = None,
+    hide: Annotated[
+        list[HideChoice] | None,
+        typer.Option(help="Leave out of the drawing: robot, scene or volumes (repeatable)."),
+    ] = None,
+    at: Annotated[
+        float | None, typer.Option("--time", help="Open at this time of the timeline [s].")
+    ] = None,
+    seed: SeedOption = None,
+    allow_outside: Annotated[bool, typer.Option(help="Allow files outside its folder.")] = False,
+) -> None:
+    """A 3D view in the browser of an operation (planned), a plan or a run: the robot, the
+    scene, each subtask's constraint volumes, a timeline to scrub, and the diagnostics."""
+    import threading
+    import time
+    import webbrowser
+
+    from r2op.check.validate import ValidationReport
+    from r2op.robot.collision import CollisionWorldError
+    from r2op.view.inputs import InputError, input_kind, operation_of_plan, read_plan_file
+    from r2op.view.log import LogInputError, log_scene
+    from r2op.view.model import ViewScene
+    from r2op.view.operation import PlanFileError, operation_scene, planned_of_file
+    from r2op.view.session import OperationSession, Update
+
+    began = time.perf_counter()
+    _readable_or_exit(file, stdin=False)
+    try:
+        kind = input_kind(file)
+    except OSError as error:
+        errors.print(f"[bold red]error:[/] cannot read {escape(str(file))}: {error.strerror}")
+        _exit(ExitCode.USAGE)
+    usage = None
+    if watch and kind != "operation":
+        what = "run log" if kind == "log" else "plan file"
+        usage = f"--watch follows an operation file; {file} is a {what}"
+    elif operation is not None and kind != "plan":
+        usage = "--operation is for a plan file"
+    elif seed is not None and kind != "operation":
+        usage = "--seed plans an operation; a plan file or run log is shown as it is"
+    if usage is not None:
+        errors.print(f"[bold red]error:[/] {escape(usage)}")
+        _exit(ExitCode.USAGE)
+    session: OperationSession | None = None
+
+    def shown(update: Update) -> None:
+        """Print an update's diagnostics and what was planned."""
+        if update.report is not None:
+            report = update.report
+            _show_diagnostics(
+                ValidationReport(report.file, update.diagnostics, report.load, report.robot)
+            )
+        if update.failure is not None:
+            _report_planning_failure(update.failure)
+        if update.compiled:
+            kept = f"; kept {', '.join(update.reused)}" if update.reused else ""
+            _detail(f"planned {', '.join(update.planned) or 'nothing'}{escape(kept)}")
+
+    scene: ViewScene
+    if kind == "log":
+        with _user_errors(LogInputError):
+            scene = log_scene(file)
+    elif kind == "plan":
+        with _user_errors(InputError):
+            data, name = read_plan_file(file)
+            if operation is None:
+                operation = operation_of_plan(file, name)
+                _note(f"the operation of {escape(str(file))}: {escape(str(operation))}")
+        assert operation is not None
+        compiled, load = _compiled_or_exit(operation, allow_outside)
+        from r2op.robot.model import Robot
+
+        with _user_errors():
+            robot = Robot(compiled.robot)
+        with _user_errors(PlanFileError):
+            planned = planned_of_file(data, compiled)
+        with _user_errors(CollisionWorldError):
+            scene = operation_scene(compiled, load, robot, planned, kind="plan")
+    else:
+        session = OperationSession(file, allow_outside, seed)
+        with _user_errors(CollisionWorldError):
+            update = session.update()
+        shown(update)
+        if update.scene is None:
+            _exit(ExitCode.INVALID)
+        scene = update.scene
+        files = list(update.files) or [file]
+    from r2op.view.server import View
+
+    try:
+        shown_view = View(port, {h.value for h in hide or ()})
+    except OSError as error:
+        errors.print(f"[bold red]error:[/] cannot serve on port {port}: {error.strerror or error}")
+        _exit(ExitCode.USAGE)
+    shown_view.show(scene)
+    if at is not None:
+        shown_view.seek(at)
+    url = f"http://localhost:{shown_view.port}"
+    _detail(f"opened in {time.perf_counter() - began:.2f} s")
+    stop = threading.Event()
+
+    def changed() -> None:
+        """Show the operation again after a save (``--watch``)."""
+        assert session is not None
+        try:
+            update = session.update()
+        except Exception as error:  # a mesh coal refuses, a bug: the view stays up
+            errors.print(
+                f"[bold red]error:[/] {escape(type(error).__name__)}: {escape(str(error))}"
+            )
+            return
+        files[:] = update.files or [file]
+        _note(f"{escape(str(file))} changed: validated" + (", planned" if update.compiled else ""))
+        shown(update)
+        if update.scene is not None:
+            shown_view.show(update.scene, frame_camera=False)
+
+    try:
+        with _sigterm_interrupts():  # from the URL on, a SIGTERM stops the view cleanly
+            console.print(f"r2op view: {url} (Ctrl-C stops it)", soft_wrap=True)
+            if browser:
+                webbrowser.open(url)
+            if session is not None and watch:
+                from r2op.view.watch import watch as watch_files
+
+                threading.Thread(
+                    target=watch_files, args=(lambda: files, changed, stop), daemon=True
+                ).start()
+            while not stop.wait(3600):
+                pass
+    except KeyboardInterrupt:
+        pass
+    finally:
+        stop.set()
+        shown_view.stop()
 
 
 @robot_app.command("show")

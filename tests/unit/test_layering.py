@@ -17,7 +17,7 @@ LAYERS = (
     ("compile", "sarif"),
     ("plan",),
     ("run",),
-    ("importers", "sweep"),
+    ("importers", "sweep", "view"),
     ("cli", "__init__"),
 )
 """Lowest first: a unit imports only from lower layers (and within itself)."""
