@@ -9,6 +9,7 @@ import dataclasses
 import enum
 import gc
 import json
+import os
 import signal
 import sys
 from collections.abc import Callable, Iterator
@@ -342,6 +343,7 @@ def compile_(
         console.file.write(text)
     else:
         _write_or_exit(out, text)
+    _LEAVE_UNFREED.append(True)  # nothing is left to do but free the operation
 
 
 def _compiled_or_exit(file: Path, allow_outside: bool) -> tuple[CompiledOperation, LoadResult]:
@@ -1345,11 +1347,23 @@ default collects them over and over: r2op compile of 3,000 motions took 2.4 s, 1
 these (``benchmarks/compile.py --subtasks 4800``)."""
 
 
+_LEAVE_UNFREED: list[bool] = []
+"""Set by a command that has written all it will: the process then ends without freeing its
+objects (:func:`main`). Freeing the ~290,000 located nodes and spans of a 4,800-subtask
+operation took 0.15 s of ``r2op compile``'s 2.1 s (mypy ends its runs the same way)."""
+
+
 def main() -> None:
     """Entry point of the ``r2op`` console script: no traceback reaches the user."""
     gc.set_threshold(*GC_THRESHOLDS)
     try:
         app(prog_name="r2op")  # also as `python -m r2op.cli`: completion uses _R2OP_COMPLETE
+    except SystemExit as done:
+        if _LEAVE_UNFREED and done.code in (0, None):
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(0)
+        raise
     except Exception as error:  # a bug of r2op, not of the operation
         errors.print(
             f"[bold red]internal error:[/] {type(error).__name__}: {error}\n"

@@ -21,6 +21,7 @@ from r2op.language.mesh_files import problem as mesh_problem
 from r2op.language.models import MeshShape, Operation, Scene, SceneObject
 from r2op.language.paths import Refusal, referenced
 from r2op.language.source import (
+    LocatedEntry,
     LocatedMapping,
     LocatedNode,
     LocatedScalar,
@@ -29,6 +30,7 @@ from r2op.language.source import (
     PathElement,
     SourceTree,
     YamlLimits,
+    child_of,
     parse_yaml,
     read_yaml,
 )
@@ -117,15 +119,19 @@ class LoadResult:
 
 
 def _with_degree_keys(tree: SourceTree, path: tuple[PathElement, ...]) -> tuple[PathElement, ...]:
-    """Replaces ``rpy`` by ``rpy_deg`` (and alike) where only the latter is in the source."""
+    """Replaces ``rpy`` by ``rpy_deg`` (and alike) where only the latter is in the source
+    (one walk down the tree: spans are asked for thousands of times in a large operation)."""
     result: list[PathElement] = []
+    node: LocatedNode | None = tree.root
     for element in path:
-        candidate = (*result, element)
-        if tree.node_at(candidate) is None and isinstance(element, str):
+        child = None if node is None else child_of(node, element)
+        if child is None and node is not None and isinstance(element, str):
             alias = _DEGREE_KEYS.get(element)
-            if alias is not None and tree.node_at((*result, alias)) is not None:
-                element = alias
+            found = None if alias is None else child_of(node, alias)
+            if alias is not None and found is not None:
+                element, child = alias, found
         result.append(element)
+        node = child.value if isinstance(child, LocatedEntry) else child
     return tuple(result)
 
 

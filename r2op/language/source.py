@@ -168,7 +168,7 @@ class SourceTree:
         """The deepest node along ``path`` and how many elements of ``path`` it consumed."""
         node: LocatedNode = self.root
         for depth, element in enumerate(path):
-            child = _child(node, element)
+            child = child_of(node, element)
             if child is None:
                 return node, depth
             node = child.value if isinstance(child, LocatedEntry) else child
@@ -189,13 +189,15 @@ class SourceTree:
         if key and path:
             parent, consumed = self.locate(path[:-1])
             if consumed == len(path) - 1:
-                entry = _child(parent, path[-1])
+                entry = child_of(parent, path[-1])
                 if isinstance(entry, LocatedEntry):
                     return entry.key.span
         return self.locate(path)[0].span
 
 
-def _child(node: LocatedNode, element: PathElement) -> LocatedEntry | LocatedNode | None:
+def child_of(node: LocatedNode, element: PathElement) -> LocatedEntry | LocatedNode | None:
+    """The entry of a mapping under key ``element``, or the item of a sequence at index
+    ``element``; ``None`` when there is none."""
     if isinstance(node, LocatedMapping):
         return node.get(element)
     is_index = isinstance(element, int) and not isinstance(element, bool)
