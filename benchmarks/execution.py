@@ -7,7 +7,7 @@ an object between its checked samples touches it once execution strays from it. 
 variants:
 
 * ``baseline``: goals left where the projection ends (``goal_inset`` 1) and no clearance
-  from scene objects (the planner of 2026-12-18, before the margins);
+  from scene objects (today's planner with both margins off);
 * ``ours``: the defaults (goals centred into half their tolerances, 2 mm clearance);
 * ``no-inset``, ``no-clearance``: ours without one of the two margins;
 * ``every``: ours with every trajectory sample checked for collisions (``sample_spacing``

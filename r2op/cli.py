@@ -1,6 +1,6 @@
 """The ``r2op`` command line: parse arguments, call the API, render, map to exit codes.
 
-Exit codes are decided here and only here (:class:`r2op.codes.ExitCode`).
+Exit codes are decided here, from the registry (:class:`r2op.codes.ExitCode`, ``RUN_EXITS``).
 """
 
 from __future__ import annotations
@@ -921,16 +921,17 @@ def view(
         assert session is not None
         try:
             update = session.update()
-        except Exception as error:  # a mesh coal refuses, a bug: the view stays up
+            files[:] = update.files or [file]
+            _note(
+                f"{escape(str(file))} changed: validated" + (", planned" if update.compiled else "")
+            )
+            shown(update)
+            if update.scene is not None:
+                shown_view.show(update.scene, frame_camera=False)
+        except Exception as error:  # a mesh coal refuses, a bug: the view and watch stay up
             errors.print(
                 f"[bold red]error:[/] {escape(type(error).__name__)}: {escape(str(error))}"
             )
-            return
-        files[:] = update.files or [file]
-        _note(f"{escape(str(file))} changed: validated" + (", planned" if update.compiled else ""))
-        shown(update)
-        if update.scene is not None:
-            shown_view.show(update.scene, frame_camera=False)
 
     try:
         with _sigterm_interrupts():  # from the URL on, a SIGTERM stops the view cleanly
@@ -1356,6 +1357,7 @@ operation took 0.15 s of ``r2op compile``'s 2.1 s (mypy ends its runs the same w
 def main() -> None:
     """Entry point of the ``r2op`` console script: no traceback reaches the user."""
     gc.set_threshold(*GC_THRESHOLDS)
+    _LEAVE_UNFREED.clear()
     try:
         app(prog_name="r2op")  # also as `python -m r2op.cli`: completion uses _R2OP_COMPLETE
     except SystemExit as done:

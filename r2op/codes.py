@@ -213,7 +213,8 @@ EXIT_CODES: Final[dict[ExitCode, str]] = {
 """What each exit code means (``docs/cli.md`` says more)."""
 
 RunStatus = Literal["ok", "planning_failed", "fault", "interrupted", "io_error", "error"]
-"""Why a run ended (its log's and ``run --format json``'s status)."""
+"""Why a run ended (``run --format json``'s status; the log's ``r2op.run`` stop record
+says ``fault`` for ``planning_failed`` and ``error`` for ``io_error``)."""
 
 NOTHING_LEFT: Final = "nothing_left"
 """``run --format json``'s status when a ``--resume`` finds no subtask left to run."""

@@ -148,7 +148,7 @@ def _reads_as_string(text: str) -> bool:
 
 
 def _float(value: float) -> str:
-    text = repr(value)
+    text = float.__repr__(value)  # a subclass (numpy.float64) writes as a plain float
     if "n" in text:  # inf, -inf, nan
         return {"inf": ".inf", "-inf": "-.inf"}.get(text, ".nan")
     if "e" in text and "." not in text:

@@ -226,8 +226,8 @@ def uncrowded(
     keep: int = 1,
 ) -> list[FloatArray]:
     """``path`` without the interior points closer than ``close`` × ``resolution``
-    (normalised) to the point kept before them, where the gap from that point to the next
-    stays within ``resolution``; the first ``keep`` points and the last are kept.
+    (normalised) to the point kept before them, or to the last point, where dropping one
+    leaves every gap within ``resolution``; the first ``keep`` points and the last are kept.
 
     A near-duplicate waypoint (a projected midpoint that lands next to an end) puts a kink in
     the spline through the points; its acceleration then slows the whole timed trajectory,
@@ -242,7 +242,14 @@ def uncrowded(
         if crowded and distance(out[-1], points[index + 1], scales) <= resolution:
             continue
         out.append(points[index])
-    out.append(points[-1])
+    last = points[-1]
+    if (
+        len(out) > max(keep, 1)
+        and distance(out[-1], last, scales) < close * resolution
+        and distance(out[-2], last, scales) <= resolution
+    ):
+        out.pop()  # next to the end (the goal), where densified midpoints pile up
+    out.append(last)
     return out
 
 

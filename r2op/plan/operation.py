@@ -336,15 +336,20 @@ class SubtaskPlanner:
         for k, stack in enumerate(stacks):
             step = k if subtask.waypoints else None
             result = None
+            waived = "off"
             if options.clearance > 0.0:  # with clearance where the start has it
                 world = self.collision_world(subtask, state, step, padding=options.clearance)
+                waived = "the start is within it"
                 if not world.in_collision(state.q):
                     problem = self._problem(subtask, state, stack, world, captured=start)
                     result = self._attempts(subtask, problem, options)
-            if result is None or result.status != "ok":
+                    waived = "no plan with it"
+            if result is None or result.status != "ok":  # planned again: up to twice the work
                 world = self.collision_world(subtask, state, step)
                 problem = self._problem(subtask, state, stack, world, captured=start)
                 result = self._attempts(subtask, problem, options)
+                if options.clearance > 0.0:
+                    result = replace(result, detail={**result.detail, "clearance_waived": waived})
             results.append(result)
             if result.status != "ok" or result.trajectory is None:
                 where = f" (waypoint {k})" if subtask.waypoints else ""

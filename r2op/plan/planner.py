@@ -153,9 +153,11 @@ class PlanningOptions:
         ordering: ``sorted`` (the paper's) or ``single_level`` (ablation: one level, reversed).
         clearance: scene objects are grown by this [m] while a motion is planned (not while
             what was executed is checked), so that a path does not graze them: the sample
-            checks leave gaps, and execution strays from the plan. Waived for a motion whose
-            start is within it or that cannot be planned with it
-            (:class:`r2op.plan.operation.SubtaskPlanner`).
+            checks leave gaps, and execution strays from the plan (a mesh checked by its
+            triangles has no inside to grow and is checked as it is). Waived for a motion
+            whose start is within it, or that cannot be planned with it: that motion is then
+            planned again without it, up to twice the work; ``detail["clearance_waived"]``
+            says why (:class:`r2op.plan.operation.SubtaskPlanner`).
     """
 
     time_limit: float = 30.0
@@ -202,6 +204,7 @@ class PlanStats:
         projections: projections onto the path stack during the search.
         goals: goal configurations sampled.
         goal_attempts: goal seeds projected.
+        goals_centred: goals moved inside their inset volumes (``goal_inset``).
         search_waypoints: waypoints of the search's path.
         waypoints: final waypoints.
         path_length: Euclidean length of the final waypoints in ambient coordinates.
@@ -224,6 +227,7 @@ class PlanStats:
     projections: int = 0
     goals: int = 0
     goal_attempts: int = 0
+    goals_centred: int = 0
     search_waypoints: int = 0
     waypoints: int = 0
     path_length: float = 0.0
@@ -574,6 +578,7 @@ def _sample_goals(subtask: _Subtask) -> list[FloatArray] | PlanResult:
         seconds_goals=sampling.seconds,
         goals=len(sampling.goals),
         goal_attempts=sampling.attempts,
+        goals_centred=sampling.centred,
     )
     if sampling.goals:
         return list(sampling.goals)

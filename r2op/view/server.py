@@ -459,18 +459,22 @@ class View:
     def _run_player(self) -> None:
         """Advance the slider while ``play`` is ticked (wall-clock pace)."""
         last = time.perf_counter()
+        clock: float | None = None  # the unrounded time played to (the slider shows 0.02 s steps)
         while not self._stopping.wait(1.0 / PLAY_RATE):
             now = time.perf_counter()
             step, last = now - last, now
             with self._lock:
                 slider, play = self._time, self._play
                 if slider is None or play is None or not play.value:
+                    clock = None
                     continue
-                value = float(slider.value) + step
-                if value > slider.max:
-                    value = slider.min
-                slider.value = math.floor(value / 0.02) * 0.02
-                self._set_time(value)
+                shown = float(slider.value)
+                if clock is None or abs(shown - math.floor(clock / 0.02) * 0.02) > 1e-9:
+                    clock = shown  # started, or the slider was moved by hand
+                clock += step
+                if clock > slider.max:
+                    clock = slider.min
+                slider.value = math.floor(clock / 0.02) * 0.02  # its on_update draws the time
 
     def stop(self) -> None:
         """Stop the player and the server."""

@@ -46,6 +46,7 @@ def watch(
             if pending is not None and pending == now:
                 pending = None
                 changed()
-                seen = {path: stamp(path) for path in files()}
+                # a save made while ``changed`` ran still differs from ``now``: it is seen next
+                seen = {path: now.get(path, stamp(path)) for path in files()}
             continue
         seen, pending = now, now

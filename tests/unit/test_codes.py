@@ -43,3 +43,9 @@ def test_rules_md_lists_every_code_status_and_exit_code() -> None:
     for exit_code in codes.ExitCode:
         assert f"| {int(exit_code)} | `{exit_code.name}` |" in text, exit_code
     assert set(codes.EXIT_CODES) == set(codes.ExitCode)
+
+
+def test_every_run_status_has_its_exit() -> None:
+    from typing import get_args
+
+    assert set(codes.RUN_EXITS) == {*get_args(codes.RunStatus), codes.NOTHING_LEFT}

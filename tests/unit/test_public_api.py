@@ -43,3 +43,7 @@ def test_each_public_name_resolves_and_is_in_all(name: str) -> None:
 def test_an_unknown_name_is_an_attribute_error() -> None:
     with pytest.raises(AttributeError, match="no attribute 'nothing'"):
         r2op.nothing  # type: ignore[attr-defined]  # noqa: B018
+
+
+def test_all_names_exactly_the_public_face() -> None:
+    assert set(r2op.__all__) - {"__version__"} == set(PUBLIC)

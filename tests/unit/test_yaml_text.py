@@ -233,3 +233,12 @@ def test_equal_values_are_written_out_not_anchored() -> None:
 def test_what_is_not_plain_data_is_refused() -> None:
     with pytest.raises(TypeError, match="tuple"):
         yaml_text.dump({"a": (1, 2)}, flow=compile_flow, width=80)
+
+
+def test_a_float_subclass_is_written_as_its_value() -> None:
+    """numpy's float64 is a float whose repr is ``np.float64(1.5)``: it is written 1.5."""
+    import numpy as np
+
+    data = {"a": np.float64(1.5), "b": [np.float64(-2.0), np.float64(np.inf)]}
+    text = yaml_text.dump(data, flow=lambda value: isinstance(value, list), width=80)
+    assert yaml.safe_load(text) == {"a": 1.5, "b": [-2.0, math.inf]}

@@ -42,13 +42,10 @@ def _press(
     return planner.plan_subtask(planner.compiled.subtasks[PRESS], state), planner, state
 
 
-def _worlds(planner: SubtaskPlanner, state: WorldState, padding: float) -> list[CollisionWorld]:
-    """The world of each waypoint segment of press-buckle, grown by ``padding``."""
-    subtask = planner.compiled.subtasks[PRESS]
-    return [
-        planner.collision_world(subtask, state, step, padding=padding)
-        for step in range(len(subtask.waypoints))
-    ]
+def _world(planner: SubtaskPlanner, state: WorldState, step: int, padding: float) -> CollisionWorld:
+    """The world of waypoint segment ``step`` of press-buckle (its ACM), grown by
+    ``padding``: one world serves every step, so it is asked for just before it is used."""
+    return planner.collision_world(planner.compiled.subtasks[PRESS], state, step, padding=padding)
 
 
 def test_every_waypoint_keeps_the_clearance_from_the_scene(
@@ -61,7 +58,7 @@ def test_every_waypoint_keeps_the_clearance_from_the_scene(
         assert plan.outcome == "ok", plan.message
         hits = []
         for k, segment in enumerate(plan.segments):
-            world = _worlds(planner, state, 0.002)[k]
+            world = _world(planner, state, k, 0.002)
             hits.append(bool(world.collisions(segment.waypoints).any()))
         assert not any(hits) if clear else any(hits)
 
@@ -72,7 +69,7 @@ def test_a_start_within_the_clearance_plans_without_it(
     """Grown by 0.3 m the scene touches press-buckle's start (the feet hold handrails, the
     bag is at hand), so the motion is planned as without clearance: the same plan."""
     plan, planner, state = _press(ctb, 0.3)
-    assert _worlds(planner, state, 0.3)[0].in_collision(state.q)
+    assert _world(planner, state, 0, 0.3).in_collision(state.q)
     without, _, _ = _press(ctb, 0.0)
     assert plan.outcome == without.outcome == "ok"
     for a, b in zip(plan.segments, without.segments, strict=True):

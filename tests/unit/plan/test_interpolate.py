@@ -128,8 +128,11 @@ def test_uncrowded_drops_near_duplicates_only_where_the_gap_stays_within_the_res
     line = [np.array([x, 0.0]) for x in (0.0, 0.5, 0.55, 1.0, 1.6, 1.65, 2.6, 2.62)]
     out = uncrowded(line, scales)
     kept = [float(p[0]) for p in out]
-    # 0.55 goes (0.5 to 1.0 is 0.5), 1.65 too (1.6 to 2.6 is 1.0); 2.62 is the last
+    # 0.55 goes (0.5 to 1.0 is 0.5), 1.65 too (1.6 to 2.6 is 1.0), and 2.6 next to the last
+    # (1.6 to 2.62 is 1.02: it stays)
     assert kept == [0.0, 0.5, 1.0, 1.6, 2.6, 2.62]
+    near_end = [np.array([x, 0.0]) for x in (0.0, 0.5, 0.99, 1.0)]
+    assert [float(p[0]) for p in uncrowded(near_end, scales)] == [0.0, 0.5, 1.0]
     wide = [np.array([x, 0.0]) for x in (0.0, 0.95, 1.0, 2.0)]
     # 1.0 is 0.05 after 0.95, but without it 0.95 to 2.0 would be 1.05: it stays
     assert [float(p[0]) for p in uncrowded(wide, scales)] == [0.0, 0.95, 1.0, 2.0]
