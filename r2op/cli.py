@@ -431,8 +431,9 @@ SeedOption = Annotated[
 ]
 
 
-class TrajectoryFormat(enum.StrEnum):
-    """Formats of ``r2op plan --export-trajectory`` (:mod:`r2op.plan.export`)."""
+class DataFormat(enum.StrEnum):
+    """The file formats of ``plan --export-trajectory`` (:mod:`r2op.plan.export`) and of
+    ``sweep -o`` (:mod:`r2op.sweep.rows`)."""
 
     json = "json"
     csv = "csv"
@@ -463,7 +464,7 @@ def plan(
         ),
     ] = None,
     export_format: Annotated[
-        TrajectoryFormat | None,
+        DataFormat | None,
         typer.Option("--export-format", help="json (default) or csv: positions per sample."),
     ] = None,
 ) -> None:
@@ -512,7 +513,7 @@ def plan(
     if out is not None:
         _write_or_exit(out, plan_json(planned, timing=timing))
     if export is not None:  # the subtasks planned so far, even when one failed
-        exporter = export_csv if export_format is TrajectoryFormat.csv else export_json
+        exporter = export_csv if export_format is DataFormat.csv else export_json
         _write_or_exit(export, exporter(planned, robot))
     if planned.failure is not None:
         _planning_failed(compiled, planned.failure)
@@ -1197,13 +1198,6 @@ class Engine(enum.StrEnum):
     ray = "ray"
 
 
-class SweepFormat(enum.StrEnum):
-    """Output formats of ``r2op sweep`` (default: from the ``-o`` file's suffix)."""
-
-    json = "json"
-    csv = "csv"
-
-
 @app.command()
 def sweep(
     file: Annotated[Path, typer.Argument(help="The operation file.", show_default=False)],
@@ -1216,7 +1210,7 @@ def sweep(
         typer.Option("-o", "--output", help="Write the rows: .json (with the summary) or .csv."),
     ] = None,
     output: Annotated[
-        SweepFormat | None, typer.Option("--format", help="json or csv (default: -o's suffix).")
+        DataFormat | None, typer.Option("--format", help="json or csv (default: -o's suffix).")
     ] = None,
     jobs: Annotated[
         int | None, typer.Option(min=1, help="Runs at a time (default: the cores; Ray: its CPUs).")
@@ -1259,7 +1253,7 @@ def sweep(
         usage = "--engine ray reads the operation from a file, not `-`"
     fmt = output
     if fmt is None and out is not None:
-        fmt = {".json": SweepFormat.json, ".csv": SweepFormat.csv}.get(out.suffix.lower())
+        fmt = {".json": DataFormat.json, ".csv": DataFormat.csv}.get(out.suffix.lower())
         if fmt is None:
             usage = f"cannot tell the format of {out}: name it .json or .csv, or give --format"
     if usage is not None:
@@ -1333,7 +1327,7 @@ def sweep(
             "complete": not terminated,
             "wall": {"seconds": wall, "runs": len(rows)},
         }
-        text = to_csv(rows) if fmt is SweepFormat.csv else to_json(meta, rows, summary)
+        text = to_csv(rows) if fmt is DataFormat.csv else to_json(meta, rows, summary)
         _write_or_exit(out, text)
     if terminated:
         why = SIGTERM_MESSAGE if terminated[0] else "interrupted (Ctrl-C)"

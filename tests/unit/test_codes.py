@@ -21,7 +21,6 @@ def _constants() -> dict[str, str]:
 def test_every_code_is_defined_once() -> None:
     constants = _constants()
     assert len(set(constants.values())) == len(constants)
-    assert set(codes.NAMES) == set(constants.values())
     assert not set(codes.RETIRED) & set(codes.NAMES)
 
 

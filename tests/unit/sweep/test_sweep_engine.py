@@ -72,6 +72,18 @@ def test_an_interrupted_sweep_keeps_the_rows_so_far_in_seed_order(planning: Swee
     assert [r.seed for r in collected.rows()] == [3, 1]
 
 
+def test_rows_are_kept_in_the_order_of_the_seeds_not_of_their_arrival(
+    planning: SweepTask,
+) -> None:
+    rows = {seed: planning.row(seed) for seed in (3, 1, 2)}
+    collected = Collected(3)
+    collected.add(2, rows[2])  # the third seed's row arrives first
+    collected.add(0, rows[3])
+    assert [r.seed for r in collected.rows()] == [3, 2]
+    collected.add(1, rows[1])
+    assert [r.seed for r in collected.rows()] == [3, 1, 2]
+
+
 class _Crashing(SweepTask):
     def row(self, seed: int, startup: float = 0.0) -> Row:
         if seed == 2:
